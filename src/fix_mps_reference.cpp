@@ -1,0 +1,227 @@
+/* ----------------------------------------------------------------------
+   lammps-mps: MPS elastic-plastic solids for LAMMPS
+------------------------------------------------------------------------- */
+
+#include "fix_mps_reference.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "memory.h"
+#include "neigh_list.h"
+
+#include <algorithm>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+FixMPSReference::FixMPSReference(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), built(false), maxpartner(1), npartner(nullptr), partner(nullptr),
+    x0(nullptr), nbroken(0)
+{
+  if (narg != 3) error->all(FLERR, "Illegal fix MPS_REFERENCE command: it is internal");
+  restart_global = 1;
+  restart_peratom = 1;
+  comm_border = 3;
+  comm_forward = 3;
+  prd0[0] = prd0[1] = prd0[2] = 0.0;
+  maxexchange_dynamic = 1;
+  maxexchange = 5 + maxpartner;
+
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  atom->add_callback(Atom::BORDER);
+  for (int i = 0; i < atom->nmax; i++) npartner[i] = 0;
+}
+
+FixMPSReference::~FixMPSReference()
+{
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  atom->delete_callback(id, Atom::BORDER);
+  memory->destroy(npartner);
+  memory->destroy(partner);
+  memory->destroy(x0);
+}
+
+void FixMPSReference::set_maxpartner(int n)
+{
+  int all;
+  MPI_Allreduce(&n, &all, 1, MPI_INT, MPI_MAX, world);
+  if (all <= maxpartner) return;
+  maxpartner = all;
+  maxexchange = 5 + maxpartner;
+  memory->grow(partner, atom->nmax, maxpartner, "mps/reference:partner");
+}
+
+void FixMPSReference::build(NeighList *list, const std::function<bool(int, int)> &keep)
+{
+  const int nlocal = atom->nlocal;
+  double **x = atom->x;
+  tagint *tag = atom->tag;
+
+  int nmax_family = 0;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    int n = 0;
+    for (int jj = 0; jj < list->numneigh[i]; jj++)
+      if (keep(i, list->firstneigh[i][jj] & NEIGHMASK)) n++;
+    nmax_family = MAX(nmax_family, n);
+  }
+  set_maxpartner(MAX(nmax_family, 1));
+
+  prd0[0] = domain->xprd;
+  prd0[1] = domain->yprd;
+  prd0[2] = domain->zprd;
+  for (int i = 0; i < nlocal; i++) {
+    npartner[i] = 0;
+    x0[i][0] = x[i][0];
+    x0[i][1] = x[i][1];
+    x0[i][2] = x[i][2];
+  }
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      if (keep(i, j)) partner[i][npartner[i]++] = tag[j];
+    }
+    // ID order makes every sum over a family independent of the domain decomposition
+    std::sort(partner[i], partner[i] + npartner[i]);
+  }
+  // ghosts need the reference positions of their owners at once, before the next borders()
+  comm->forward_comm(this);
+  built = true;
+}
+
+void FixMPSReference::drop_partner(int i, int k)
+{
+  partner[i][k] = partner[i][--npartner[i]];
+  nbroken++;
+}
+
+double FixMPSReference::memory_usage()
+{
+  const int nmax = atom->nmax;
+  return (double) nmax * sizeof(int) + (double) nmax * maxpartner * sizeof(tagint) +
+      (double) nmax * 3 * sizeof(double);
+}
+
+void FixMPSReference::grow_arrays(int nmax)
+{
+  memory->grow(npartner, nmax, "mps/reference:npartner");
+  memory->grow(partner, nmax, maxpartner, "mps/reference:partner");
+  memory->grow(x0, nmax, 3, "mps/reference:x0");
+}
+
+void FixMPSReference::copy_arrays(int i, int j, int /*delflag*/)
+{
+  npartner[j] = npartner[i];
+  memcpy(partner[j], partner[i], sizeof(tagint) * npartner[i]);
+  memcpy(x0[j], x0[i], 3 * sizeof(double));
+}
+
+int FixMPSReference::pack_exchange(int i, double *buf)
+{
+  int m = 0;
+  buf[m++] = x0[i][0];
+  buf[m++] = x0[i][1];
+  buf[m++] = x0[i][2];
+  buf[m++] = npartner[i];
+  for (int k = 0; k < npartner[i]; k++) buf[m++] = ubuf(partner[i][k]).d;
+  return m;
+}
+
+int FixMPSReference::unpack_exchange(int nlocal, double *buf)
+{
+  int m = 0;
+  x0[nlocal][0] = buf[m++];
+  x0[nlocal][1] = buf[m++];
+  x0[nlocal][2] = buf[m++];
+  npartner[nlocal] = static_cast<int>(buf[m++]);
+  for (int k = 0; k < npartner[nlocal]; k++) partner[nlocal][k] = (tagint) ubuf(buf[m++]).i;
+  return m;
+}
+
+int FixMPSReference::pack_forward_comm(int n, int *list, double *buf, int, int *)
+{
+  return pack_border(n, list, buf);
+}
+
+void FixMPSReference::unpack_forward_comm(int n, int first, double *buf)
+{
+  unpack_border(n, first, buf);
+}
+
+int FixMPSReference::pack_border(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int ii = 0; ii < n; ii++) {
+    const int i = list[ii];
+    buf[m++] = x0[i][0];
+    buf[m++] = x0[i][1];
+    buf[m++] = x0[i][2];
+  }
+  return m;
+}
+
+int FixMPSReference::unpack_border(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    x0[i][0] = buf[m++];
+    x0[i][1] = buf[m++];
+    x0[i][2] = buf[m++];
+  }
+  return m;
+}
+
+void FixMPSReference::write_restart(FILE *fp)
+{
+  if (comm->me == 0) {
+    double list[6] = {1.0, built ? 1.0 : 0.0, (double) maxpartner, prd0[0], prd0[1], prd0[2]};
+    int size = 6 * sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list, sizeof(double), 6, fp);
+  }
+}
+
+void FixMPSReference::restart(char *buf)
+{
+  auto *list = reinterpret_cast<double *>(buf);
+  built = list[1] > 0.5;
+  set_maxpartner(static_cast<int>(list[2]));
+  for (int d = 0; d < 3; d++) prd0[d] = list[3 + d];
+}
+
+int FixMPSReference::pack_restart(int i, double *buf)
+{
+  // buf[0] is the count of values including itself, as all fixes' restart data are chained
+  int m = 1;
+  buf[m++] = x0[i][0];
+  buf[m++] = x0[i][1];
+  buf[m++] = x0[i][2];
+  buf[m++] = npartner[i];
+  for (int k = 0; k < npartner[i]; k++) buf[m++] = ubuf(partner[i][k]).d;
+  buf[0] = m;
+  return m;
+}
+
+void FixMPSReference::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  x0[nlocal][0] = extra[nlocal][m++];
+  x0[nlocal][1] = extra[nlocal][m++];
+  x0[nlocal][2] = extra[nlocal][m++];
+  npartner[nlocal] = static_cast<int>(extra[nlocal][m++]);
+  for (int k = 0; k < npartner[nlocal]; k++)
+    partner[nlocal][k] = (tagint) ubuf(extra[nlocal][m++]).i;
+}
+
+int FixMPSReference::size_restart(int i) { return 5 + npartner[i]; }
+
+int FixMPSReference::maxsize_restart() { return 5 + maxpartner; }

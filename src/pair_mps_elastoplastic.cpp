@@ -1,0 +1,806 @@
+/* ----------------------------------------------------------------------
+   lammps-mps: MPS elastic-plastic solids for LAMMPS
+------------------------------------------------------------------------- */
+
+#include "pair_mps_elastoplastic.h"
+
+#include "fix_mps_reference.h"
+#include "kernel/hyperelastic.h"
+#include "kernel/pairwise.h"
+#include "kernel/tensor.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using mps::Mat;
+
+static constexpr char FIX_ID[] = "MPS_REFERENCE";
+
+PairMPSElastoplastic::PairMPSElastoplastic(LAMMPS *lmp) :
+    Pair(lmp), form(Formulation::tensor), kin(mps::Kinematics::three_d),
+    weight_kind(mps::WeightKind::standard), re_factor(3.0), re_length(0.0), alpha_hourglass(0.5),
+    break_factor(1.5), have_contact(false), type_material(nullptr), type_body(nullptr),
+    type_spacing(nullptr), re_pair(nullptr), fixref(nullptr), list_family(nullptr),
+    nmax_cache(0), cache_offset(nullptr), cache_j(nullptr), cache_capacity(0), cache_stamp(-1),
+    nmax_atom(0), volume(nullptr), n0(nullptr), shape_inv(nullptr), hg_stiffness(nullptr),
+    defgrad(nullptr), kirchhoff(nullptr), theta(nullptr), coef(nullptr), ncoef(0)
+{
+  single_enable = 0;
+  restartinfo = 0;
+  one_coeff = 0;
+  manybody_flag = 1;
+  centroidstressflag = CENTROID_NOTAVAIL;
+}
+
+PairMPSElastoplastic::~PairMPSElastoplastic()
+{
+  if (copymode) return;
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(type_material);
+    memory->destroy(type_body);
+    memory->destroy(type_spacing);
+    memory->destroy(re_pair);
+  }
+  memory->destroy(cache_offset);
+  memory->destroy(cache_j);
+  memory->destroy(volume);
+  memory->destroy(n0);
+  memory->destroy(shape_inv);
+  memory->destroy(hg_stiffness);
+  memory->destroy(defgrad);
+  memory->destroy(kirchhoff);
+  memory->destroy(theta);
+  memory->destroy(coef);
+  if (fixref && modify->get_fix_by_id(FIX_ID)) modify->delete_fix(FIX_ID);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMPSElastoplastic::settings(int narg, char **arg)
+{
+  if (narg < 2)
+    utils::missing_cmd_args(FLERR, "pair_style mps/elastoplastic",
+                            error); // formulation and kinematics are required
+  const std::string f = arg[0];
+  if (f == "tensor")
+    form = Formulation::tensor;
+  else if (f == "pairwise")
+    form = Formulation::pairwise;
+  else
+    error->all(FLERR, "Unknown pair_style mps/elastoplastic formulation '{}': use tensor or pairwise",
+               f);
+  const std::string k = arg[1];
+  if (k == "plane_strain")
+    kin = mps::Kinematics::plane_strain;
+  else if (k == "plane_stress")
+    kin = mps::Kinematics::plane_stress;
+  else if (k == "3d")
+    kin = mps::Kinematics::three_d;
+  else
+    error->all(FLERR,
+               "Unknown pair_style mps/elastoplastic kinematics '{}': use plane_strain, "
+               "plane_stress or 3d",
+               k);
+
+  for (int iarg = 2; iarg < narg; iarg += 2) {
+    const std::string key = arg[iarg];
+    if (iarg + 1 >= narg)
+      error->all(FLERR, "pair_style mps/elastoplastic keyword '{}' needs a value", key);
+    if (key == "re") {
+      re_factor = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      re_length = 0.0;
+      if (re_factor <= 1.0)
+        error->all(FLERR, "pair_style mps/elastoplastic re must exceed 1 particle spacing");
+    } else if (key == "re/length") {
+      re_length = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      re_factor = 0.0;
+      if (re_length <= 0.0) error->all(FLERR, "pair_style mps/elastoplastic re/length must be > 0");
+    } else if (key == "weight") {
+      const std::string w = arg[iarg + 1];
+      if (w == "standard")
+        weight_kind = mps::WeightKind::standard;
+      else if (w == "cubic")
+        weight_kind = mps::WeightKind::cubic;
+      else
+        error->all(FLERR, "Unknown pair_style mps/elastoplastic weight '{}'", w);
+    } else if (key == "hourglass") {
+      alpha_hourglass = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (alpha_hourglass < 0.0)
+        error->all(FLERR, "pair_style mps/elastoplastic hourglass must be >= 0");
+    } else if (key == "break") {
+      break_factor = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (break_factor < 1.0) error->all(FLERR, "pair_style mps/elastoplastic break must be >= 1");
+    } else {
+      error->all(FLERR, "Unknown pair_style mps/elastoplastic keyword '{}'", key);
+    }
+  }
+  if (form == Formulation::pairwise && alpha_hourglass != 0.5)
+    error->warning(FLERR, "pair_style mps/elastoplastic: hourglass has no effect with pairwise");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMPSElastoplastic::coeff(int narg, char **arg)
+{
+  if (!allocated) {
+    allocated = 1;
+    const int n = atom->ntypes;
+    memory->create(setflag, n + 1, n + 1, "pair:setflag");
+    memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+    memory->create(type_material, n + 1, "pair:type_material");
+    memory->create(type_body, n + 1, "pair:type_body");
+    memory->create(type_spacing, n + 1, "pair:type_spacing");
+    memory->create(re_pair, n + 1, n + 1, "pair:re_pair");
+    for (int i = 0; i <= n; i++) {
+      type_material[i] = -1;
+      type_body[i] = 0;
+      type_spacing[i] = 0.0;
+      for (int j = 0; j <= n; j++) setflag[i][j] = 0;
+    }
+  }
+  if (narg < 3) utils::missing_cmd_args(FLERR, "pair_coeff", error);
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  if (strcmp(arg[2], "contact") == 0)
+    error->all(FLERR, "pair_coeff {} {} contact: contact between bodies is not implemented yet",
+               arg[0], arg[1]);
+
+  // pair_coeff I I file material [body N]: type I is made of that material and part of body N
+  if (ilo != jlo || ihi != jhi)
+    error->all(FLERR,
+               "pair_coeff {} {} {}: a material is assigned to types I I (the same range twice)",
+               arg[0], arg[1], arg[2]);
+  if (narg != 4 && narg != 6)
+    error->all(FLERR, "pair_coeff I I file material [body N]: expected 4 or 6 arguments, got {}",
+               narg);
+  int body = 1;
+  if (narg == 6) {
+    if (strcmp(arg[4], "body") != 0)
+      error->all(FLERR, "Unknown pair_coeff keyword '{}': expected 'body'", arg[4]);
+    body = utils::inumeric(FLERR, arg[5], false, lmp);
+    if (body < 1) error->all(FLERR, "pair_coeff body id must be >= 1, got {}", body);
+  }
+  read_material_file(arg[2]);
+  const std::string name = arg[3];
+  int imat = -1;
+  for (size_t m = 0; m < materials.size(); m++)
+    if (materials[m].name == name) imat = static_cast<int>(m);
+  if (imat < 0) error->all(FLERR, "Material '{}' not found in material file {}", name, arg[2]);
+
+  for (int i = ilo; i <= ihi; i++) {
+    type_material[i] = imat;
+    type_body[i] = body;
+    setflag[i][i] = 1;
+  }
+}
+
+// Read a material file on rank 0 (LAMMPS potential search path), parse it on every rank so
+// that any error is raised everywhere with the same file and line.
+void PairMPSElastoplastic::read_material_file(const std::string &file)
+{
+  std::string text;
+  int ok = 1;
+  std::string path;
+  if (comm->me == 0) {
+    path = utils::get_potential_file_path(file);
+    FILE *fp = path.empty() ? nullptr : fopen(path.c_str(), "rb");
+    if (!fp) {
+      ok = 0;
+    } else {
+      char buf[4096];
+      size_t n;
+      while ((n = fread(buf, 1, sizeof(buf), fp)) > 0) text.append(buf, n);
+      fclose(fp);
+    }
+  }
+  MPI_Bcast(&ok, 1, MPI_INT, 0, world);
+  if (!ok) error->all(FLERR, "Cannot open material file {}", file);
+  int len = static_cast<int>(text.size());
+  MPI_Bcast(&len, 1, MPI_INT, 0, world);
+  text.resize(len);
+  MPI_Bcast(&text[0], len, MPI_CHAR, 0, world);
+
+  std::vector<mps::Material> parsed;
+  try {
+    parsed = mps::parse_material_file(text, file, update->unit_style);
+  } catch (mps::MaterialFileError &e) {
+    error->all(FLERR, "Material file error: {}", e.what());
+  }
+  // Materials of several files may be combined; a name must mean one material.
+  for (auto &m : parsed) {
+    bool known = false;
+    for (auto &old : materials)
+      if (old.name == m.name) {
+        known = true;
+        if (old.density != m.density || old.youngs != m.youngs || old.poisson != m.poisson)
+          error->all(FLERR, "Material '{}' defined differently in {} and an earlier file", m.name,
+                     file);
+      }
+    if (!known) materials.push_back(m);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMPSElastoplastic::init_style()
+{
+  if (strcmp(update->unit_style, "si") != 0)
+    error->all(FLERR, "Pair style mps/elastoplastic requires units si (material files are SI), not "
+                      "units {}",
+               update->unit_style);
+  if (!atom->tag_enable) error->all(FLERR, "Pair style mps/elastoplastic requires atom IDs");
+  if (atom->map_style == Atom::MAP_NONE)
+    error->all(FLERR, "Pair style mps/elastoplastic requires an atom map: use 'atom_modify map "
+                      "array' before the box is created");
+  const int dim = domain->dimension;
+  if (dim != mps::space_dimension(kin))
+    error->all(FLERR, "Pair style mps/elastoplastic {} does not match dimension {}: use {}",
+               mps::kinematics_name(kin), dim, dim == 2 ? "plane_strain or plane_stress" : "3d");
+
+  const int ntypes = atom->ntypes;
+  for (int i = 1; i <= ntypes; i++)
+    if (type_material[i] < 0)
+      error->all(FLERR, "Pair style mps/elastoplastic: atom type {} has no material (pair_coeff {} "
+                        "{} file material)",
+                 i, i, i);
+
+  laws.clear();
+  for (auto &m : materials) {
+    MaterialLaw law;
+    law.data = m;
+    law.elastic = mps::elastic_constants(m.youngs, m.poisson, m.density, kin);
+    law.bulk_pairwise = law.elastic.lambda + 2.0 * law.elastic.mu / dim;
+    laws.push_back(law);
+  }
+
+  // particle spacing per type from the particle volume m / rho
+  std::vector<double> vmax(ntypes + 1, 0.0), all(ntypes + 1, 0.0);
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int t = atom->type[i];
+    const double m = atom->rmass ? atom->rmass[i] : atom->mass[t];
+    vmax[t] = MAX(vmax[t], m / materials[type_material[t]].density);
+  }
+  MPI_Allreduce(vmax.data(), all.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+  double remax = 0.0;
+  for (int t = 1; t <= ntypes; t++) type_spacing[t] = std::pow(all[t], 1.0 / dim);
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = 1; j <= ntypes; j++) {
+      const double l0 = MAX(type_spacing[i], type_spacing[j]);
+      re_pair[i][j] = re_factor > 0.0 ? re_factor * l0 : re_length;
+      if (type_body[i] == type_body[j]) remax = MAX(remax, re_pair[i][j]);
+    }
+  if (remax <= 0.0) error->all(FLERR, "Pair style mps/elastoplastic: no particle of any type");
+
+  // Families reach as far as break_factor * re: ghosts must cover that plus the skin.
+  const double ghost_range = break_factor * remax + neighbor->skin;
+  if (comm->cutghostuser < ghost_range) comm->cutghostuser = ghost_range;
+
+  have_contact = false;
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i + 1; j <= ntypes; j++)
+      if (type_body[i] != type_body[j]) have_contact = true;
+  if (have_contact)
+    error->all(FLERR, "Pair style mps/elastoplastic: types of different bodies need contact, which "
+                      "is not implemented yet");
+
+  auto *req = neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
+  req->set_cutoff(remax);
+  req->set_id(1);
+
+  fixref = dynamic_cast<FixMPSReference *>(modify->get_fix_by_id(FIX_ID));
+  if (!fixref)
+    fixref = dynamic_cast<FixMPSReference *>(
+        modify->add_fix(fmt::format("{} all {}", FIX_ID, FIX_ID)));
+  cache_stamp = -1;
+
+  ncoef = form == Formulation::tensor ? dim * dim + 1 : 2;
+  comm_forward = ncoef;
+  print_laws();
+}
+
+void PairMPSElastoplastic::print_laws()
+{
+  if (comm->me != 0) return;
+  std::string s = fmt::format("pair mps/elastoplastic: {} formulation, {} kinematics, weight {}",
+                              form == Formulation::tensor ? "tensor" : "pairwise",
+                              mps::kinematics_name(kin),
+                              weight_kind == mps::WeightKind::standard ? "standard" : "cubic");
+  if (form == Formulation::tensor) s += fmt::format(", hourglass {}", alpha_hourglass);
+  s += fmt::format(", break {}\n", break_factor);
+  double dtmin = 0.0;
+  for (int t = 1; t <= atom->ntypes; t++) {
+    const auto &law = laws[type_material[t]];
+    const double l0 = type_spacing[t];
+    // explicit central differences: stable for dt < 2/omega_max; the particle-scale mode of
+    // an MPS solid has omega_max ~ 2 c_P / l0, so dt_stable ~ l0 / c_P (measured: doc/stability)
+    const double dt = l0 / law.elastic.c_p;
+    dtmin = (dtmin == 0.0) ? dt : MIN(dtmin, dt);
+    s += fmt::format("  type {} body {} material {}: l0 {:.6g} re {:.6g} lambda {:.6g} mu {:.6g} "
+                     "c_P {:.6g} c_S {:.6g} c_bar {:.6g} stable dt estimate {:.6g}\n",
+                     t, type_body[t], law.data.name, l0, re_pair[t][t], law.elastic.lambda,
+                     law.elastic.mu, law.elastic.c_p, law.elastic.c_s, law.elastic.c_bar, dt);
+  }
+  utils::logmesg(lmp, s);
+  if (update->dt > dtmin)
+    error->warning(FLERR, "Time step {} exceeds the mps/elastoplastic stable estimate {}",
+                   update->dt, dtmin);
+}
+
+double PairMPSElastoplastic::init_one(int i, int j)
+{
+  if (setflag[i][i] == 0 || setflag[j][j] == 0)
+    error->all(FLERR, "All pair coeffs are not set: type {} or {} has no material", i, j);
+  // Same-body pairs interact through families, not the perpetual neighbour list.
+  return 0.0;
+}
+
+void PairMPSElastoplastic::init_list(int id, NeighList *ptr)
+{
+  if (id == 1) list_family = ptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMPSElastoplastic::grow_atom_arrays()
+{
+  if (atom->nmax <= nmax_atom) return;
+  nmax_atom = atom->nmax;
+  memory->destroy(volume);
+  memory->destroy(n0);
+  memory->destroy(shape_inv);
+  memory->destroy(hg_stiffness);
+  memory->destroy(defgrad);
+  memory->destroy(kirchhoff);
+  memory->destroy(theta);
+  memory->destroy(coef);
+  memory->create(volume, nmax_atom, "pair:volume");
+  memory->create(n0, nmax_atom, "pair:n0");
+  memory->create(shape_inv, nmax_atom, 9, "pair:shape_inv");
+  memory->create(hg_stiffness, nmax_atom, "pair:hg_stiffness");
+  memory->create(defgrad, nmax_atom, 9, "pair:defgrad");
+  memory->create(kirchhoff, nmax_atom, 9, "pair:kirchhoff");
+  memory->create(theta, nmax_atom, "pair:theta");
+  memory->create(coef, nmax_atom, ncoef, "pair:coef");
+  cache_stamp = -1;
+}
+
+void PairMPSElastoplastic::build_families()
+{
+  neighbor->build_one(list_family);
+  const int *type = atom->type;
+  double **x = atom->x;
+  fixref->build(list_family, [&](int i, int j) {
+    if (type_body[type[i]] != type_body[type[j]]) return false;
+    const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+    const double re = re_pair[type[i]][type[j]];
+    return dx * dx + dy * dy + dz * dz < re * re;
+  });
+  for (int i = 0; i < atom->nlocal; i++)
+    if (fixref->npartner[i] == 0)
+      error->one(FLERR, "Atom {} has no family: no particle of its body lies within re",
+                 atom->tag[i]);
+}
+
+bool PairMPSElastoplastic::needs_refresh() const
+{
+  return cache_stamp < 0 || neighbor->ago == 0 || nmax_cache < atom->nlocal + 1;
+}
+
+template <int D, bool PERIODIC>
+inline void PairMPSElastoplastic::reference_vector(int i, int j, double *X) const
+{
+  double **x0 = fixref->x0;
+  for (int a = 0; a < D; a++) X[a] = x0[j][a] - x0[i][a];
+  if constexpr (PERIODIC) {
+    const int *periodic = domain->periodicity;
+    for (int a = 0; a < D; a++)
+      if (periodic[a]) {
+        const double L = fixref->prd0[a];
+        if (X[a] > 0.5 * L)
+          X[a] -= L;
+        else if (X[a] < -0.5 * L)
+          X[a] += L;
+      }
+  }
+}
+
+// Map partner IDs to local indices (closest image), drop bonds longer than break * re, and
+// recompute the per-particle reference data of the families.
+void PairMPSElastoplastic::refresh_cache()
+{
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int dim = domain->dimension;
+  double **x = atom->x;
+  const int *type = atom->type;
+  const tagint *tag = atom->tag;
+  int *npartner = fixref->npartner;
+  tagint **partner = fixref->partner;
+
+  if (nmax_cache < nlocal + 1) {
+    nmax_cache = atom->nmax + 1;
+    memory->destroy(cache_offset);
+    memory->create(cache_offset, nmax_cache, "pair:cache_offset");
+  }
+  int total = 0;
+  for (int i = 0; i < nlocal; i++) total += npartner[i];
+  if (total > cache_capacity) {
+    cache_capacity = total + total / 8 + 16;
+    memory->destroy(cache_j);
+    memory->create(cache_j, cache_capacity, "pair:cache_j");
+  }
+
+  for (int i = 0; i < nall; i++) {
+    const double m = atom->rmass ? atom->rmass[i] : atom->mass[type[i]];
+    volume[i] = m / materials[type_material[type[i]]].density;
+  }
+
+  int m = 0;
+  for (int i = 0; i < nlocal; i++) {
+    cache_offset[i] = m;
+    for (int k = 0; k < npartner[i]; k++) {
+      int j = atom->map(partner[i][k]);
+      bool keep = j >= 0;
+      if (keep) {
+        j = domain->closest_image(i, j);
+        const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+        const double rb = break_factor * re_pair[type[i]][type[j]];
+        keep = dx * dx + dy * dy + dz * dz <= rb * rb;
+      }
+      if (!keep) {
+        fixref->drop_partner(i, k--);
+        continue;
+      }
+      cache_j[m++] = j;
+    }
+  }
+  cache_offset[nlocal] = m;
+
+  const bool periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
+  for (int i = 0; i < nlocal; i++) {
+    const int itype = type[i];
+    Mat<3> K = Mat<3>::zero();
+    double sum_w = 0.0, sum_wr2 = 0.0;
+    for (int c = cache_offset[i]; c < cache_offset[i + 1]; c++) {
+      const int j = cache_j[c];
+      double X[3] = {0.0, 0.0, 0.0};
+      if (periodic)
+        reference_vector<3, true>(i, j, X);
+      else
+        reference_vector<3, false>(i, j, X);
+      const double r2 = X[0] * X[0] + X[1] * X[1] + X[2] * X[2];
+      const double w = mps::weight(weight_kind, std::sqrt(r2), re_pair[itype][type[j]]);
+      sum_w += w;
+      sum_wr2 += w * r2;
+      mps::accumulate_outer<3>(K, w, X, X);
+    }
+    n0[i] = sum_w;
+    const double mu = laws[type_material[itype]].elastic.mu;
+    hg_stiffness[i] = sum_wr2 > 0.0 ? alpha_hourglass * mu * volume[i] / sum_wr2 : 0.0;
+    if (form != Formulation::tensor) continue;
+    bool ok;
+    if (dim == 2) {
+      Mat<2> A;
+      ok = mps::invert(mps::in_plane(K), A);
+      if (ok) {
+        Mat<3> A3 = mps::embed(A, 0.0);
+        memcpy(shape_inv[i], &A3.a[0][0], 9 * sizeof(double));
+      }
+    } else {
+      Mat<3> A;
+      ok = mps::invert(K, A);
+      if (ok) memcpy(shape_inv[i], &A.a[0][0], 9 * sizeof(double));
+    }
+    if (!ok)
+      error->one(FLERR,
+                 "Atom {} has a degenerate family ({} partners do not span {} dimensions): the "
+                 "tensor formulation needs a non-degenerate neighbourhood",
+                 tag[i], cache_offset[i + 1] - cache_offset[i], dim);
+  }
+  cache_stamp = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMPSElastoplastic::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  grow_atom_arrays();
+  if (!fixref->built) {
+    build_families();
+    cache_stamp = -1;
+  }
+  if (needs_refresh()) refresh_cache();
+
+  const bool periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
+  const bool ev = eflag_either != 0;
+  const bool vir = vflag_either != 0;
+  const int dim = domain->dimension;
+
+#define MPS_DISPATCH(FN, D)                                                                      \
+  if (ev) {                                                                                       \
+    if (vir) {                                                                                    \
+      if (periodic) FN<D, true, true, true>(); else FN<D, true, true, false>();                   \
+    } else {                                                                                      \
+      if (periodic) FN<D, true, false, true>(); else FN<D, true, false, false>();                 \
+    }                                                                                             \
+  } else {                                                                                        \
+    if (vir) {                                                                                    \
+      if (periodic) FN<D, false, true, true>(); else FN<D, false, true, false>();                 \
+    } else {                                                                                      \
+      if (periodic) FN<D, false, false, true>(); else FN<D, false, false, false>();               \
+    }                                                                                             \
+  }
+
+  if (form == Formulation::tensor) {
+    if (dim == 2) {
+      MPS_DISPATCH(compute_tensor, 2)
+    } else {
+      MPS_DISPATCH(compute_tensor, 3)
+    }
+  } else {
+    if (dim == 2) {
+      MPS_DISPATCH(compute_pairwise, 2)
+    } else {
+      MPS_DISPATCH(compute_pairwise, 3)
+    }
+  }
+#undef MPS_DISPATCH
+}
+
+template <int D, bool EFLAG, bool VFLAG, bool PERIODIC> void PairMPSElastoplastic::compute_tensor()
+{
+  const int nlocal = atom->nlocal;
+  double **x = atom->x;
+  double **f = atom->f;
+  const int *type = atom->type;
+
+  // pass 1: deformation gradient, stress and force coefficients of the owned particles
+  for (int i = 0; i < nlocal; i++) {
+    const int itype = type[i];
+    Mat<D> G = Mat<D>::zero();
+    double sum_wx2 = 0.0;
+    for (int c = cache_offset[i]; c < cache_offset[i + 1]; c++) {
+      const int j = cache_j[c];
+      double X[D], dx[D];
+      reference_vector<D, PERIODIC>(i, j, X);
+      double r2 = 0.0;
+      for (int a = 0; a < D; a++) {
+        dx[a] = x[j][a] - x[i][a];
+        r2 += X[a] * X[a];
+      }
+      const double w = mps::weight(weight_kind, std::sqrt(r2), re_pair[itype][type[j]]);
+      mps::accumulate_outer<D>(G, w, dx, X);
+      if constexpr (EFLAG)
+        for (int a = 0; a < D; a++) sum_wx2 += w * dx[a] * dx[a];
+    }
+    Mat<D> A;
+    for (int a = 0; a < D; a++)
+      for (int b = 0; b < D; b++) A.a[a][b] = shape_inv[i][3 * a + b];
+    const Mat<D> F = G * A;
+
+    const auto &law = laws[type_material[itype]];
+    Mat<D> P;
+    double W = 0.0;
+    bool ok;
+    if constexpr (D == 3) {
+      Mat<3> tau;
+      ok = mps::neo_hookean<3>(F, law.elastic.bulk, law.elastic.mu, tau, W) &&
+          mps::first_piola<3>(F, tau, P);
+      if (ok) memcpy(kirchhoff[i], &tau.a[0][0], 9 * sizeof(double));
+    } else if (kin == mps::Kinematics::plane_stress) {
+      Mat<2> tau;
+      ok = mps::neo_hookean<2>(F, law.elastic.bulk, law.elastic.mu, tau, W) &&
+          mps::first_piola<2>(F, tau, P);
+      if (ok) {
+        const Mat<3> t3 = mps::embed(tau, 0.0);
+        memcpy(kirchhoff[i], &t3.a[0][0], 9 * sizeof(double));
+      }
+    } else {
+      const Mat<3> F3 = mps::embed(F, 1.0);
+      Mat<3> tau, P3;
+      ok = mps::neo_hookean<3>(F3, law.elastic.bulk, law.elastic.mu, tau, W) &&
+          mps::first_piola<3>(F3, tau, P3);
+      if (ok) {
+        P = mps::in_plane(P3);
+        memcpy(kirchhoff[i], &tau.a[0][0], 9 * sizeof(double));
+      }
+    }
+    if (!ok)
+      error->one(FLERR,
+                 "Step {}: atom {} is inverted (det F = {:.6g} <= 0): the time step is too large "
+                 "or the particle was crushed",
+                 update->ntimestep, atom->tag[i], mps::determinant(F));
+
+    const auto c = mps::tensor_coefficients<D>(F, P, A, volume[i], hg_stiffness[i]);
+    for (int a = 0; a < D; a++)
+      for (int b = 0; b < D; b++) {
+        coef[i][D * a + b] = c.B.a[a][b];
+        defgrad[i][3 * a + b] = F.a[a][b];
+      }
+    coef[i][D * D] = c.k;
+    if constexpr (D == 2) {
+      defgrad[i][2] = defgrad[i][5] = defgrad[i][6] = defgrad[i][7] = 0.0;
+      defgrad[i][8] = 1.0;
+    }
+
+    if constexpr (EFLAG) {
+      Mat<D> K = Mat<D>::zero();
+      mps::invert(A, K);
+      const double e = volume[i] * W + mps::hourglass_energy<D>(F, K, sum_wx2, hg_stiffness[i]);
+      if (eflag_global) eng_vdwl += e;
+      if (eflag_atom) eatom[i] += e;
+    }
+  }
+
+  comm->forward_comm(this);
+
+  // pass 2: forces on the owned particles
+  for (int i = 0; i < nlocal; i++) {
+    const int itype = type[i];
+    mps::TensorParticle<D> ci;
+    for (int a = 0; a < D; a++)
+      for (int b = 0; b < D; b++) ci.B.a[a][b] = coef[i][D * a + b];
+    ci.k = coef[i][D * D];
+    double fi[D] = {};
+    for (int c = cache_offset[i]; c < cache_offset[i + 1]; c++) {
+      const int j = cache_j[c];
+      double X[D], dx[D];
+      reference_vector<D, PERIODIC>(i, j, X);
+      double r2 = 0.0;
+      for (int a = 0; a < D; a++) {
+        dx[a] = x[j][a] - x[i][a];
+        r2 += X[a] * X[a];
+      }
+      const double w = mps::weight(weight_kind, std::sqrt(r2), re_pair[itype][type[j]]);
+      mps::TensorParticle<D> cj;
+      for (int a = 0; a < D; a++)
+        for (int b = 0; b < D; b++) cj.B.a[a][b] = coef[j][D * a + b];
+      cj.k = coef[j][D * D];
+      double fij[D];
+      mps::tensor_pair_force<D>(ci, cj, w, X, dx, fij);
+      for (int a = 0; a < D; a++) fi[a] += fij[a];
+      if constexpr (VFLAG) {
+        // each pair is visited from both ends: half the pair virial per visit
+        const double fx = fij[0], fy = fij[1], fz = D == 3 ? fij[D - 1] : 0.0;
+        const double delx = -dx[0], dely = -dx[1], delz = D == 3 ? -dx[D - 1] : 0.0;
+        double v[6] = {0.5 * delx * fx, 0.5 * dely * fy, 0.5 * delz * fz,
+                       0.5 * delx * fy, 0.5 * delx * fz, 0.5 * dely * fz};
+        if (vflag_global)
+          for (int n = 0; n < 6; n++) virial[n] += v[n];
+        if (vflag_atom)
+          for (int n = 0; n < 6; n++) vatom[i][n] += v[n];
+      }
+    }
+    for (int a = 0; a < D; a++) f[i][a] += fi[a];
+  }
+}
+
+template <int D, bool EFLAG, bool VFLAG, bool PERIODIC>
+void PairMPSElastoplastic::compute_pairwise()
+{
+  const int nlocal = atom->nlocal;
+  double **x = atom->x;
+  double **f = atom->f;
+  const int *type = atom->type;
+
+  // pass 1: volumetric strain and coefficients
+  for (int i = 0; i < nlocal; i++) {
+    const int itype = type[i];
+    double sum_we = 0.0, sum_we2 = 0.0;
+    for (int c = cache_offset[i]; c < cache_offset[i + 1]; c++) {
+      const int j = cache_j[c];
+      double X[D];
+      reference_vector<D, PERIODIC>(i, j, X);
+      double r02 = 0.0, r2 = 0.0;
+      for (int a = 0; a < D; a++) {
+        const double d = x[j][a] - x[i][a];
+        r02 += X[a] * X[a];
+        r2 += d * d;
+      }
+      const double r0 = std::sqrt(r02);
+      const double w = mps::weight(weight_kind, r0, re_pair[itype][type[j]]);
+      const double eps = std::sqrt(r2) / r0 - 1.0;
+      sum_we += w * eps;
+      if constexpr (EFLAG) sum_we2 += w * eps * eps;
+    }
+    const auto &law = laws[type_material[itype]];
+    const double th = D * sum_we / n0[i];
+    theta[i] = th;
+    const auto p = mps::pairwise_coefficients(th, n0[i], volume[i], law.bulk_pairwise,
+                                              law.elastic.mu, D);
+    coef[i][0] = p.c_vol;
+    coef[i][1] = p.c_dev;
+    if constexpr (EFLAG) {
+      const double e = mps::pairwise_energy(th, n0[i], volume[i], law.bulk_pairwise,
+                                            law.elastic.mu, D, sum_we2);
+      if (eflag_global) eng_vdwl += e;
+      if (eflag_atom) eatom[i] += e;
+    }
+  }
+
+  comm->forward_comm(this);
+
+  // pass 2: central pair forces on the owned particles
+  for (int i = 0; i < nlocal; i++) {
+    const int itype = type[i];
+    const mps::PairwiseParticle pi{theta[i], coef[i][0], coef[i][1]};
+    double fi[D] = {};
+    for (int c = cache_offset[i]; c < cache_offset[i + 1]; c++) {
+      const int j = cache_j[c];
+      double X[D], dx[D];
+      reference_vector<D, PERIODIC>(i, j, X);
+      double r02 = 0.0, r2 = 0.0;
+      for (int a = 0; a < D; a++) {
+        dx[a] = x[j][a] - x[i][a];
+        r02 += X[a] * X[a];
+        r2 += dx[a] * dx[a];
+      }
+      const double r0 = std::sqrt(r02), r = std::sqrt(r2);
+      const double w = mps::weight(weight_kind, r0, re_pair[itype][type[j]]);
+      const mps::PairwiseParticle pj{0.0, coef[j][0], coef[j][1]};
+      const double t = mps::pairwise_pair_tension(pi, pj, w, r / r0 - 1.0);
+      const double s = t / (r0 * r);
+      double fij[D];
+      for (int a = 0; a < D; a++) {
+        fij[a] = s * dx[a];
+        fi[a] += fij[a];
+      }
+      if constexpr (VFLAG) {
+        const double fx = fij[0], fy = fij[1], fz = D == 3 ? fij[D - 1] : 0.0;
+        const double delx = -dx[0], dely = -dx[1], delz = D == 3 ? -dx[D - 1] : 0.0;
+        double v[6] = {0.5 * delx * fx, 0.5 * dely * fy, 0.5 * delz * fz,
+                       0.5 * delx * fy, 0.5 * delx * fz, 0.5 * dely * fz};
+        if (vflag_global)
+          for (int n = 0; n < 6; n++) virial[n] += v[n];
+        if (vflag_atom)
+          for (int n = 0; n < 6; n++) vatom[i][n] += v[n];
+      }
+    }
+    for (int a = 0; a < D; a++) f[i][a] += fi[a];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairMPSElastoplastic::pack_forward_comm(int n, int *list, double *buf, int, int *)
+{
+  int m = 0;
+  for (int ii = 0; ii < n; ii++) {
+    const double *c = coef[list[ii]];
+    for (int k = 0; k < ncoef; k++) buf[m++] = c[k];
+  }
+  return m;
+}
+
+void PairMPSElastoplastic::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int k = 0; k < ncoef; k++) coef[i][k] = buf[m++];
+}
+
+double PairMPSElastoplastic::memory_usage()
+{
+  double bytes = Pair::memory_usage();
+  bytes += (double) nmax_atom * (4 + 9 * 3 + ncoef) * sizeof(double);
+  bytes += (double) nmax_cache * sizeof(int) + (double) cache_capacity * sizeof(int);
+  return bytes;
+}

@@ -1,0 +1,118 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   lammps-mps: MPS elastic-plastic solids for LAMMPS
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(mps/elastoplastic,PairMPSElastoplastic);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_MPS_ELASTOPLASTIC_H
+#define LMP_PAIR_MPS_ELASTOPLASTIC_H
+
+#include "pair.h"
+
+#include "kernel/elastic.h"
+#include "kernel/material_file.h"
+#include "kernel/weight.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixMPSReference;
+
+// Internal forces of MPS elastic(-plastic) solids. Every particle keeps the family it had in
+// the reference configuration (FixMPSReference); each step runs two gather passes over the
+// families of the owned atoms: pass 1 computes per-particle quantities (deformation gradient
+// or volumetric strain) and the force coefficients, which are forwarded to ghosts; pass 2
+// computes the forces of owned atoms only. No force is scattered to ghosts, so the forces do
+// not depend on newton_pair or on the number of ranks.
+class PairMPSElastoplastic : public Pair {
+ public:
+  enum class Formulation { pairwise, tensor };
+
+  PairMPSElastoplastic(class LAMMPS *);
+  ~PairMPSElastoplastic() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void init_list(int, class NeighList *) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  double memory_usage() override;
+
+  // Read by compute mps/strain and fix mps/plastic.
+  Formulation formulation() const { return form; }
+  mps::Kinematics kinematics() const { return kin; }
+  const double *deformation_gradient(int i) const { return defgrad[i]; } // 3x3 row-major
+  const double *kirchhoff_stress(int i) const { return kirchhoff[i]; }   // 3x3 row-major
+  double volumetric_strain(int i) const { return theta[i]; }
+  int material_of_type(int t) const { return type_material[t]; }
+  const mps::Material &material(int m) const { return materials[m]; }
+
+ private:
+  struct MaterialLaw {
+    mps::Material data;
+    mps::ElasticConstants elastic;
+    double bulk_pairwise; // lambda + 2 mu / d for the pairwise model in space dimension d
+  };
+
+  Formulation form;
+  mps::Kinematics kin;
+  mps::WeightKind weight_kind;
+  double re_factor;  // re as a multiple of the particle spacing (0: re_length in force)
+  double re_length;  // re as a length
+  double alpha_hourglass;
+  double break_factor; // family bonds longer than break_factor * re are dropped
+  bool have_contact;
+
+  std::vector<mps::Material> materials;
+  std::vector<MaterialLaw> laws;
+  int *type_material; // index into materials, -1 if unset
+  int *type_body;     // body id, 0 if unset
+  double *type_spacing;
+  double **re_pair;   // family radius per type pair
+
+  FixMPSReference *fixref;
+  class NeighList *list_family;
+
+  // Family cache in local indices, refreshed whenever neighbour lists are rebuilt.
+  int nmax_cache;
+  int *cache_offset;   // [nlocal+1]
+  int *cache_j;        // local index of the partner (closest image)
+  int cache_capacity;
+  bigint cache_stamp;  // neighbor->ncalls at the last refresh, -1 = stale
+
+  // Per-atom fields (owned atoms unless noted).
+  int nmax_atom;
+  double *volume;      // owned and ghost
+  double *n0;          // reference number density
+  double **shape_inv;  // A_i (tensor), 3x3 row-major
+  double *hg_stiffness;
+  double **defgrad;
+  double **kirchhoff;
+  double *theta;
+  double **coef;       // force coefficients, owned and ghost (forward communicated)
+  int ncoef;
+
+  bool needs_refresh() const;
+  void grow_atom_arrays();
+  void build_families();
+  void refresh_cache();
+  void read_material_file(const std::string &file);
+  void print_laws();
+
+  template <int D, bool EFLAG, bool VFLAG, bool PERIODIC> void compute_tensor();
+  template <int D, bool EFLAG, bool VFLAG, bool PERIODIC> void compute_pairwise();
+  template <int D, bool PERIODIC> void reference_vector(int i, int j, double *X) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Configure and build LAMMPS with PLUGIN (and the peers' packages) in a cache folder outside the
+# clone, keyed by version and options, so a second set-up reuses it.
+# Usage: tools/build_lammps.sh LAMMPS_TREE CACHE_DIR   -> prints the build folder on stdout
+set -euo pipefail
+
+tree=${1:?usage: build_lammps.sh LAMMPS_TREE CACHE_DIR}
+cache=${2:?usage: build_lammps.sh LAMMPS_TREE CACHE_DIR}
+jobs=${MPS_JOBS:-$(nproc)}
+
+options=(
+  -D CMAKE_BUILD_TYPE=Release
+  -D BUILD_SHARED_LIBS=on
+  -D BUILD_MPI=on
+  -D BUILD_OMP=on
+  -D FFT=FFTW3
+  -D PKG_PLUGIN=on
+  -D PKG_PERI=on
+  -D PKG_MACHDYN=on
+  -D DOWNLOAD_EIGEN3=no
+  -D PKG_OPENMP=on
+  -D LAMMPS_SIZES=smallbig
+  -D CMAKE_EXPORT_COMPILE_COMMANDS=on
+)
+version=$(sed -n 's/^#define LAMMPS_VERSION "\(.*\)"/\1/p' "$tree/src/version.h" | tr -d ' ')
+key=$(printf '%s\n' "$version" "${options[@]}" "$(c++ --version | head -1)" "$(mpicxx --showme:version 2>&1 | head -1)" | sha256sum | cut -c1-12)
+build="$cache/build-$version-$key"
+
+if [ -x "$build/lmp" ] && [ -f "$build/.mps-build-ok" ]; then
+  echo "$build"
+  exit 0
+fi
+mkdir -p "$build"
+printf 'build_lammps: configuring LAMMPS %s in %s\n' "$version" "$build" >&2
+cmake -S "$tree/cmake" -B "$build" "${options[@]}" >"$build/configure.log" 2>&1 \
+  || { tail -30 "$build/configure.log" >&2; exit 1; }
+printf 'build_lammps: building with %s jobs (log: %s/build.log)\n' "$jobs" "$build" >&2
+cmake --build "$build" -j "$jobs" >"$build/build.log" 2>&1 \
+  || { tail -30 "$build/build.log" >&2; exit 1; }
+touch "$build/.mps-build-ok"
+echo "$build"

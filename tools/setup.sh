@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# One command: install what is missing, fetch and build LAMMPS (cached), build the plugin, and
+# run the main example on 2 MPI ranks.
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+start=$(date +%s)
+bash "$here/tools/build.sh"
+lmp=$(sed -n 's/^LAMMPS_EXECUTABLE:FILEPATH=//p' "$here/build/CMakeCache.txt")
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+example=${MPS_EXAMPLE:-elastic}
+deck=${MPS_DECK:-in.wave}
+echo "setup: running examples/$example/$deck on 2 ranks"
+cd "$here/examples/$example"
+mpirun --oversubscribe -np 2 "$lmp" -in "$deck" -var plugin "$here/build/mpsplugin.so" \
+  -log "$here/build/log.$example" </dev/null | grep -E "^(MPS|ERROR|WARNING)|Loop time|Total wall"
+echo "setup: done in $(( $(date +%s) - start )) s; plugin: $here/build/mpsplugin.so, lmp: $lmp"

@@ -1,0 +1,10 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Test areas: kernel/ (pure kernels, no LAMMPS), styles/ (LAMMPS in-process through the loaded
+# plugin), decks/ (lmp under mpirun against reference dumps), tools/ (the project's own tools).
+foreach(area kernel tools styles decks)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
