@@ -17,7 +17,9 @@
 # TIMEOUT defaults to 300 s, which catches a hung mpirun.
 include_guard(GLOBAL)
 
-get_filename_component(_MPS_RUN_DECK ${CMAKE_CURRENT_LIST_DIR}/../tools/run_deck.sh ABSOLUTE)
+get_filename_component(_run_deck ${CMAKE_CURRENT_LIST_DIR}/../tools/run_deck.sh ABSOLUTE)
+# cached: include_guard skips this file in later directories, whose scope must still see it
+set(_MPS_RUN_DECK ${_run_deck} CACHE INTERNAL "tools/run_deck.sh")
 
 function(mps_add_deck_test)
   cmake_parse_arguments(arg "" "NAME;DECK;NP;TIMEOUT" "VARS;COMPARE;CHECK_LOG;LABELS" ${ARGN})

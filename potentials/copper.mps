@@ -11,4 +11,6 @@ material Cu_OFHC
   melting_temperature   1356     # [1], [2]
   reference_temperature 298      # [2]
   tensile_strength      220e6    # [1] UTS
+  taylor_quinney        0.9      # common choice for metals (Taylor & Quinney 1934)
+  johnson_cook          90e6 292e6 0.31 0.025 1.09 1.0   # [2] A B n C m rate0
 end

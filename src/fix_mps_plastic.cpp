@@ -4,11 +4,162 @@
 
 #include "fix_mps_plastic.h"
 
+#include "pair_mps_elastoplastic.h"
+
+#include "atom.h"
 #include "error.h"
+#include "force.h"
+#include "memory.h"
+
+#include <cstring>
 
 using namespace LAMMPS_NS;
+using namespace FixConst;
 
-FixMPSPlastic::FixMPSPlastic(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
+FixMPSPlastic::FixMPSPlastic(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), state(nullptr), trial(nullptr), output(nullptr), initial_temperature(0.0),
+    hardening(Hardening::automatic)
 {
-  error->all(FLERR, "fix mps/plastic is not implemented yet: the pair style is elastic only");
+  for (int iarg = 3; iarg < narg; iarg += 2) {
+    if (iarg + 1 >= narg) error->all(FLERR, "fix mps/plastic keyword '{}' needs a value", arg[iarg]);
+    if (strcmp(arg[iarg], "temperature") == 0) {
+      initial_temperature = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (initial_temperature <= 0.0)
+        error->all(FLERR, "fix mps/plastic temperature must be > 0 K");
+    } else if (strcmp(arg[iarg], "hardening") == 0) {
+      const std::string h = arg[iarg + 1];
+      if (h == "auto")
+        hardening = Hardening::automatic;
+      else if (h == "curve")
+        hardening = Hardening::curve;
+      else if (h == "johnson_cook")
+        hardening = Hardening::johnson_cook;
+      else
+        error->all(FLERR, "Unknown fix mps/plastic hardening '{}': use auto, curve or johnson_cook",
+                   h);
+    } else {
+      error->all(FLERR, "Unknown fix mps/plastic keyword '{}'", arg[iarg]);
+    }
+  }
+  if (igroup != 0) error->all(FLERR, "fix mps/plastic must be defined for group all");
+  restart_peratom = 1;
+  scalar_flag = 1;
+  extscalar = 1;
+  global_freq = 1;
+  peratom_flag = 1;
+  size_peratom_cols = 2;
+  peratom_freq = 1;
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nlocal; i++) init_state(i);
+}
+
+FixMPSPlastic::~FixMPSPlastic()
+{
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(state);
+  memory->destroy(trial);
+  memory->destroy(output);
+}
+
+int FixMPSPlastic::setmask() { return END_OF_STEP; }
+
+void FixMPSPlastic::setup(int) { fill_output(); }
+
+void FixMPSPlastic::fill_output()
+{
+  for (int i = 0; i < atom->nlocal; i++) {
+    output[i][0] = trial[i][6];
+    output[i][1] = trial[i][7];
+  }
+}
+
+void FixMPSPlastic::init()
+{
+  auto *pair = dynamic_cast<PairMPSElastoplastic *>(force->pair_match("mps/elastoplastic", 1));
+  if (!pair) error->all(FLERR, "fix mps/plastic requires pair_style mps/elastoplastic");
+  if (pair->formulation() != PairMPSElastoplastic::Formulation::tensor)
+    error->all(FLERR, "fix mps/plastic needs the tensor formulation (J2 plasticity)");
+  if (pair->kinematics() == mps::Kinematics::plane_stress)
+    error->all(FLERR, "fix mps/plastic: J2 plasticity is available in plane_strain and 3d, not "
+                      "plane_stress");
+}
+
+// A negative temperature marks "not yet set": the pair fills in the material's reference
+// temperature the first time it sees the atom (it knows the material; this fix does not).
+void FixMPSPlastic::init_state(int i)
+{
+  double *s = state[i];
+  s[0] = s[1] = s[2] = 1.0;
+  s[3] = s[4] = s[5] = 0.0;
+  s[6] = 0.0;
+  s[7] = initial_temperature > 0.0 ? initial_temperature : -1.0;
+  s[8] = 0.0;
+  memcpy(trial[i], s, NVALUES * sizeof(double));
+}
+
+void FixMPSPlastic::set_arrays(int i) { init_state(i); }
+
+void FixMPSPlastic::end_of_step()
+{
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) memcpy(state[i], trial[i], NVALUES * sizeof(double));
+  fill_output();
+}
+
+double FixMPSPlastic::compute_scalar()
+{
+  double w = 0.0, all = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) w += trial[i][8];
+  MPI_Allreduce(&w, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
+}
+
+double FixMPSPlastic::memory_usage()
+{
+  return (2.0 * NVALUES + 2.0) * atom->nmax * sizeof(double);
+}
+
+void FixMPSPlastic::grow_arrays(int nmax)
+{
+  memory->grow(state, nmax, NVALUES, "mps/plastic:state");
+  memory->grow(trial, nmax, NVALUES, "mps/plastic:trial");
+  memory->grow(output, nmax, 2, "mps/plastic:output");
+  array_atom = output;
+}
+
+void FixMPSPlastic::copy_arrays(int i, int j, int /*delflag*/)
+{
+  memcpy(state[j], state[i], NVALUES * sizeof(double));
+  memcpy(trial[j], trial[i], NVALUES * sizeof(double));
+}
+
+int FixMPSPlastic::pack_exchange(int i, double *buf)
+{
+  for (int k = 0; k < NVALUES; k++) buf[k] = state[i][k];
+  return NVALUES;
+}
+
+int FixMPSPlastic::unpack_exchange(int nlocal, double *buf)
+{
+  for (int k = 0; k < NVALUES; k++) state[nlocal][k] = trial[nlocal][k] = buf[k];
+  return NVALUES;
+}
+
+int FixMPSPlastic::pack_restart(int i, double *buf)
+{
+  buf[0] = NVALUES + 1;
+  for (int k = 0; k < NVALUES; k++) buf[k + 1] = state[i][k];
+  return NVALUES + 1;
+}
+
+void FixMPSPlastic::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  for (int k = 0; k < NVALUES; k++) state[nlocal][k] = trial[nlocal][k] = extra[nlocal][m++];
 }

@@ -15,12 +15,44 @@ FixStyle(mps/plastic,FixMPSPlastic);
 
 namespace LAMMPS_NS {
 
-// Plastic state of MPS solids. Not implemented yet: the style is registered so that decks
-// fail with a clear message instead of "Unrecognized fix style".
+// Plastic state of MPS solids (J2, tensor formulation): per atom the inverse plastic right
+// Cauchy-Green tensor Cp^-1 (6 components), the equivalent plastic strain and the temperature,
+// plus the plastic work for the energy balance. Per-atom output: [1] equivalent plastic
+// strain, [2] temperature; global scalar: plastic work (dissipated energy). pair_style mps/elastoplastic computes the
+// step's update into the trial arrays; this fix commits it at the end of every step, so a
+// force evaluation repeated at the same positions (run setup, rerun) changes nothing. The
+// committed state moves with its atoms and is written to restart files.
 class FixMPSPlastic : public Fix {
  public:
   FixMPSPlastic(class LAMMPS *, int, char **);
-  int setmask() override { return 0; }
+  ~FixMPSPlastic() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void end_of_step() override;
+  double compute_scalar() override;
+  double memory_usage() override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override { return NVALUES + 1; }
+  int maxsize_restart() override { return NVALUES + 1; }
+
+  // committed ([0..5] Cp^-1 xx yy zz xy xz yz, [6] alpha, [7] T, [8] plastic work) and trial
+  static constexpr int NVALUES = 9;
+  double **state;
+  double **trial;
+  double **output; // per-atom array for dumps: equivalent plastic strain, temperature
+  double initial_temperature; // <= 0: each material's reference temperature
+  enum class Hardening { automatic, curve, johnson_cook } hardening;
+
+ private:
+  void init_state(int i);
+  void fill_output();
 };
 
 }    // namespace LAMMPS_NS

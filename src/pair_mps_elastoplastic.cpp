@@ -4,8 +4,10 @@
 
 #include "pair_mps_elastoplastic.h"
 
+#include "fix_mps_plastic.h"
 #include "fix_mps_reference.h"
 #include "kernel/hyperelastic.h"
+#include "kernel/j2.h"
 #include "kernel/pairwise.h"
 #include "kernel/tensor.h"
 
@@ -31,9 +33,9 @@ static constexpr char FIX_ID[] = "MPS_REFERENCE";
 
 PairMPSElastoplastic::PairMPSElastoplastic(LAMMPS *lmp) :
     Pair(lmp), form(Formulation::tensor), kin(mps::Kinematics::three_d),
-    weight_kind(mps::WeightKind::standard), re_factor(3.0), re_length(0.0), alpha_hourglass(0.5),
+    weight_kind(mps::WeightKind::standard), re_factor(1.5), re_length(0.0), alpha_hourglass(0.5),
     break_factor(1.5), have_contact(false), type_material(nullptr), type_body(nullptr),
-    type_spacing(nullptr), re_pair(nullptr), fixref(nullptr), list_family(nullptr),
+    type_spacing(nullptr), re_pair(nullptr), fixref(nullptr), plastic(nullptr), list_family(nullptr),
     nmax_cache(0), cache_offset(nullptr), cache_j(nullptr), cache_capacity(0), cache_stamp(-1),
     nmax_atom(0), volume(nullptr), n0(nullptr), shape_inv(nullptr), hg_stiffness(nullptr),
     defgrad(nullptr), kirchhoff(nullptr), theta(nullptr), coef(nullptr), ncoef(0)
@@ -267,6 +269,7 @@ void PairMPSElastoplastic::init_style()
     law.data = m;
     law.elastic = mps::elastic_constants(m.youngs, m.poisson, m.density, kin);
     law.bulk_pairwise = law.elastic.lambda + 2.0 * law.elastic.mu / dim;
+    law.flow = MaterialLaw::Flow::none;
     laws.push_back(law);
   }
 
@@ -310,9 +313,39 @@ void PairMPSElastoplastic::init_style()
         modify->add_fix(fmt::format("{} all {}", FIX_ID, FIX_ID)));
   cache_stamp = -1;
 
+  auto plastic_fixes = modify->get_fix_by_style("^mps/plastic$");
+  plastic = plastic_fixes.empty() ? nullptr : dynamic_cast<FixMPSPlastic *>(plastic_fixes[0]);
+  if (plastic) select_hardening();
+
   ncoef = form == Formulation::tensor ? dim * dim + 1 : 2;
   comm_forward = ncoef;
   print_laws();
+}
+
+void PairMPSElastoplastic::select_hardening()
+{
+  for (auto &law : laws) {
+    const auto &m = law.data;
+    const bool want_jc = plastic->hardening == FixMPSPlastic::Hardening::johnson_cook ||
+        (plastic->hardening == FixMPSPlastic::Hardening::automatic && m.has_johnson_cook);
+    if (want_jc) {
+      if (!m.has_johnson_cook)
+        error->all(FLERR, "fix mps/plastic hardening johnson_cook: material '{}' has no "
+                          "johnson_cook line",
+                   m.name);
+      law.flow = MaterialLaw::Flow::johnson_cook;
+      law.jc.p = m.jc;
+      law.jc.T_ref = m.reference_temperature;
+      law.jc.T_melt = m.melting_temperature;
+    } else {
+      if (m.curve.empty())
+        error->all(FLERR, "fix mps/plastic: material '{}' has neither a 'curve' nor a "
+                          "'johnson_cook' line",
+                   m.name);
+      law.flow = MaterialLaw::Flow::curve;
+      law.curve = mps::TabulatedHardening(m.curve, m.youngs);
+    }
+  }
 }
 
 void PairMPSElastoplastic::print_laws()
@@ -336,6 +369,14 @@ void PairMPSElastoplastic::print_laws()
                      "c_P {:.6g} c_S {:.6g} c_bar {:.6g} stable dt estimate {:.6g}\n",
                      t, type_body[t], law.data.name, l0, re_pair[t][t], law.elastic.lambda,
                      law.elastic.mu, law.elastic.c_p, law.elastic.c_s, law.elastic.c_bar, dt);
+    if (law.flow == MaterialLaw::Flow::curve)
+      s += fmt::format("    J2 plasticity, tabulated hardening from {} curve points, yield {:.6g}\n",
+                       law.curve.sigma.size(), law.curve.sigma[0]);
+    else if (law.flow == MaterialLaw::Flow::johnson_cook)
+      s += fmt::format("    J2 plasticity, Johnson-Cook A {:.6g} B {:.6g} n {:.6g} C {:.6g} m {:.6g} "
+                       "rate0 {:.6g} T_ref {:.6g} T_melt {:.6g}, Taylor-Quinney {:.3g}\n",
+                       law.jc.p.A, law.jc.p.B, law.jc.p.n, law.jc.p.C, law.jc.p.m, law.jc.p.rate0,
+                       law.jc.T_ref, law.jc.T_melt, law.data.taylor_quinney);
   }
   utils::logmesg(lmp, s);
   if (update->dt > dtmin)
@@ -534,26 +575,34 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
   const bool vir = vflag_either != 0;
   const int dim = domain->dimension;
 
-#define MPS_DISPATCH(FN, D)                                                                      \
+#define MPS_DISPATCH(FN, D, ...)                                                                 \
   if (ev) {                                                                                       \
     if (vir) {                                                                                    \
-      if (periodic) FN<D, true, true, true>(); else FN<D, true, true, false>();                   \
+      if (periodic) FN<D, true, true, true __VA_ARGS__>(); else FN<D, true, true, false __VA_ARGS__>(); \
     } else {                                                                                      \
-      if (periodic) FN<D, true, false, true>(); else FN<D, true, false, false>();                 \
+      if (periodic) FN<D, true, false, true __VA_ARGS__>(); else FN<D, true, false, false __VA_ARGS__>(); \
     }                                                                                             \
   } else {                                                                                        \
     if (vir) {                                                                                    \
-      if (periodic) FN<D, false, true, true>(); else FN<D, false, true, false>();                 \
+      if (periodic) FN<D, false, true, true __VA_ARGS__>(); else FN<D, false, true, false __VA_ARGS__>(); \
     } else {                                                                                      \
-      if (periodic) FN<D, false, false, true>(); else FN<D, false, false, false>();               \
+      if (periodic) FN<D, false, false, true __VA_ARGS__>(); else FN<D, false, false, false __VA_ARGS__>(); \
     }                                                                                             \
   }
 
   if (form == Formulation::tensor) {
     if (dim == 2) {
-      MPS_DISPATCH(compute_tensor, 2)
+      if (plastic) {
+        MPS_DISPATCH(compute_tensor, 2, , true)
+      } else {
+        MPS_DISPATCH(compute_tensor, 2, , false)
+      }
     } else {
-      MPS_DISPATCH(compute_tensor, 3)
+      if (plastic) {
+        MPS_DISPATCH(compute_tensor, 3, , true)
+      } else {
+        MPS_DISPATCH(compute_tensor, 3, , false)
+      }
     }
   } else {
     if (dim == 2) {
@@ -565,7 +614,59 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
 #undef MPS_DISPATCH
 }
 
-template <int D, bool EFLAG, bool VFLAG, bool PERIODIC> void PairMPSElastoplastic::compute_tensor()
+// Kirchhoff stress and strain energy density of one particle: neo-Hookean, or J2 with the
+// plastic state of fix mps/plastic (trial state written for the fix to commit).
+template <bool PLASTIC>
+bool PairMPSElastoplastic::tensor_stress(int i, const MaterialLaw &law, const Mat<3> &F3,
+                                         Mat<3> &tau, double &W)
+{
+  if constexpr (!PLASTIC) {
+    return mps::neo_hookean<3>(F3, law.elastic.bulk, law.elastic.mu, tau, W);
+  } else {
+    double *st = plastic->state[i];
+    double *tr = plastic->trial[i];
+    if (st[7] < 0.0) st[7] = law.data.reference_temperature;
+    mps::J2State js;
+    js.cp_inv.a[0][0] = st[0];
+    js.cp_inv.a[1][1] = st[1];
+    js.cp_inv.a[2][2] = st[2];
+    js.cp_inv.a[0][1] = js.cp_inv.a[1][0] = st[3];
+    js.cp_inv.a[0][2] = js.cp_inv.a[2][0] = st[4];
+    js.cp_inv.a[1][2] = js.cp_inv.a[2][1] = st[5];
+    js.alpha = st[6];
+    const double alpha_n = st[6], T_n = st[7], dt = update->dt;
+    mps::J2Result r;
+    bool ok;
+    if (law.flow == MaterialLaw::Flow::johnson_cook) {
+      auto flow = [&](double da, double &sy, double &dsy) {
+        law.jc.eval_increment(alpha_n, da, dt, T_n, sy, dsy);
+      };
+      ok = mps::j2_update(F3, law.elastic.bulk, law.elastic.mu, flow, js, r);
+    } else {
+      auto flow = [&](double da, double &sy, double &dsy) { law.curve.eval(alpha_n + da, sy, dsy); };
+      ok = mps::j2_update(F3, law.elastic.bulk, law.elastic.mu, flow, js, r);
+    }
+    if (!ok) return false;
+    tau = r.tau;
+    W = r.energy;
+    tr[0] = js.cp_inv.a[0][0];
+    tr[1] = js.cp_inv.a[1][1];
+    tr[2] = js.cp_inv.a[2][2];
+    tr[3] = js.cp_inv.a[0][1];
+    tr[4] = js.cp_inv.a[0][2];
+    tr[5] = js.cp_inv.a[1][2];
+    tr[6] = js.alpha;
+    // adiabatic heating: a fraction (Taylor-Quinney) of the plastic work per reference volume
+    const double work = r.sigma_y * r.dalpha;
+    const double rho_cp = law.data.density * law.data.specific_heat;
+    tr[7] = T_n + (rho_cp > 0.0 ? law.data.taylor_quinney * work / rho_cp : 0.0);
+    tr[8] = st[8] + volume[i] * work;
+    return true;
+  }
+}
+
+template <int D, bool EFLAG, bool VFLAG, bool PERIODIC, bool PLASTIC>
+void PairMPSElastoplastic::compute_tensor()
 {
   const int nlocal = atom->nlocal;
   double **x = atom->x;
@@ -600,27 +701,25 @@ template <int D, bool EFLAG, bool VFLAG, bool PERIODIC> void PairMPSElastoplasti
     Mat<D> P;
     double W = 0.0;
     bool ok;
-    if constexpr (D == 3) {
-      Mat<3> tau;
-      ok = mps::neo_hookean<3>(F, law.elastic.bulk, law.elastic.mu, tau, W) &&
-          mps::first_piola<3>(F, tau, P);
-      if (ok) memcpy(kirchhoff[i], &tau.a[0][0], 9 * sizeof(double));
-    } else if (kin == mps::Kinematics::plane_stress) {
-      Mat<2> tau;
-      ok = mps::neo_hookean<2>(F, law.elastic.bulk, law.elastic.mu, tau, W) &&
-          mps::first_piola<2>(F, tau, P);
+    if (D == 2 && kin == mps::Kinematics::plane_stress) {
+      // the 2D plane-stress law (elastic only: fix mps/plastic refuses plane stress)
+      Mat<2> F2 = mps::in_plane(mps::embed(F, 1.0)), tau, P2;
+      ok = mps::neo_hookean<2>(F2, law.elastic.bulk, law.elastic.mu, tau, W) &&
+          mps::first_piola<2>(F2, tau, P2);
       if (ok) {
-        const Mat<3> t3 = mps::embed(tau, 0.0);
+        const Mat<3> t3 = mps::embed(tau, 0.0), P3 = mps::embed(P2, 0.0);
         memcpy(kirchhoff[i], &t3.a[0][0], 9 * sizeof(double));
+        for (int a = 0; a < D; a++)
+          for (int b = 0; b < D; b++) P.a[a][b] = P3.a[a][b];
       }
     } else {
       const Mat<3> F3 = mps::embed(F, 1.0);
       Mat<3> tau, P3;
-      ok = mps::neo_hookean<3>(F3, law.elastic.bulk, law.elastic.mu, tau, W) &&
-          mps::first_piola<3>(F3, tau, P3);
+      ok = tensor_stress<PLASTIC>(i, law, F3, tau, W) && mps::first_piola<3>(F3, tau, P3);
       if (ok) {
-        P = mps::in_plane(P3);
         memcpy(kirchhoff[i], &tau.a[0][0], 9 * sizeof(double));
+        for (int a = 0; a < D; a++)
+          for (int b = 0; b < D; b++) P.a[a][b] = P3.a[a][b];
       }
     }
     if (!ok)

@@ -14,7 +14,9 @@ PairStyle(mps/elastoplastic,PairMPSElastoplastic);
 #include "pair.h"
 
 #include "kernel/elastic.h"
+#include "kernel/hardening.h"
 #include "kernel/material_file.h"
+#include "kernel/small_matrix.h"
 #include "kernel/weight.h"
 
 #include <string>
@@ -23,6 +25,7 @@ PairStyle(mps/elastoplastic,PairMPSElastoplastic);
 namespace LAMMPS_NS {
 
 class FixMPSReference;
+class FixMPSPlastic;
 
 // Internal forces of MPS elastic(-plastic) solids. Every particle keeps the family it had in
 // the reference configuration (FixMPSReference); each step runs two gather passes over the
@@ -60,6 +63,9 @@ class PairMPSElastoplastic : public Pair {
     mps::Material data;
     mps::ElasticConstants elastic;
     double bulk_pairwise; // lambda + 2 mu / d for the pairwise model in space dimension d
+    enum class Flow { none, curve, johnson_cook } flow;
+    mps::TabulatedHardening curve;
+    mps::JohnsonCookHardening jc;
   };
 
   Formulation form;
@@ -79,6 +85,7 @@ class PairMPSElastoplastic : public Pair {
   double **re_pair;   // family radius per type pair
 
   FixMPSReference *fixref;
+  FixMPSPlastic *plastic; // null: purely elastic, no plastic state and no plastic branch
   class NeighList *list_family;
 
   // Family cache in local indices, refreshed whenever neighbour lists are rebuilt.
@@ -107,7 +114,11 @@ class PairMPSElastoplastic : public Pair {
   void read_material_file(const std::string &file);
   void print_laws();
 
-  template <int D, bool EFLAG, bool VFLAG, bool PERIODIC> void compute_tensor();
+  void select_hardening();
+  template <int D, bool EFLAG, bool VFLAG, bool PERIODIC, bool PLASTIC> void compute_tensor();
+  template <bool PLASTIC>
+  bool tensor_stress(int i, const MaterialLaw &law, const mps::Mat<3> &F3, mps::Mat<3> &tau,
+                     double &W);
   template <int D, bool EFLAG, bool VFLAG, bool PERIODIC> void compute_pairwise();
   template <int D, bool PERIODIC> void reference_vector(int i, int j, double *X) const;
 };

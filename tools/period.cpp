@@ -18,9 +18,10 @@
 
 namespace {
 
-const char *const kUsage = "usage: mps_period [--column K] [--tmin T] FILE   (FILE - reads stdin)\n"
+const char *const kUsage = "usage: mps_period [--column K] [--tmin T] [--value] FILE   (FILE - reads stdin)\n"
                            "  --column K   column holding y, counted from 1 (default 2; t is 1)\n"
                            "  --tmin T     ignore samples with t < T\n"
+                           "  --value      print only the period (for LAMMPS file variables)\n"
                            "prints: period <T> frequency <f> samples <n>\n";
 
 // Sample spacings may differ from the mean spacing by this much (relative) before the series
@@ -131,6 +132,7 @@ int run(int argc, char **argv)
 {
   size_t column = 2;
   double tmin = -INFINITY;
+  bool value_only = false; // print the bare period, for LAMMPS file-style variables
   std::string file;
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
@@ -147,6 +149,8 @@ int run(int argc, char **argv)
       column = static_cast<size_t>(k);
     } else if (arg == "--tmin") {
       tmin = to_double(value(), arg);
+    } else if (arg == "--value") {
+      value_only = true;
     } else if (arg.size() > 1 && arg[0] == '-') {
       throw InputError("unknown option " + arg);
     } else if (file.empty()) {
@@ -171,7 +175,10 @@ int run(int argc, char **argv)
     std::fprintf(stderr, "mps_period: %s: no spectral peak (constant signal?)\n", file.c_str());
     return 1;
   }
-  std::printf("period %.10g frequency %.10g samples %zu\n", 1.0 / f, f, s.y.size());
+  if (value_only)
+    std::printf("%.10g\n", 1.0 / f);
+  else
+    std::printf("period %.10g frequency %.10g samples %zu\n", 1.0 / f, f, s.y.size());
   return 0;
 }
 

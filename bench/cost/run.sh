@@ -12,11 +12,15 @@
 # Usage: bench/cost/run.sh [--lmp PATH] [--quick] [--styles a,b,...]
 #   --lmp PATH   LAMMPS binary; else $LMP, else $LAMMPS_BINARY_DIR/lmp,
 #                else lmp on PATH
-#   --quick      smoke test: N=12, 1 repeat
+#   --quick      smoke test: N=12, 1 repeat, no waiting for a quiet machine
 #   --styles     run only these rows (deck names, comma separated)
 # Environment:
 #   MPS_PLUGIN   path of mpsplugin.so, passed to every deck as -var plugin
 #   MPIRUN       MPI launcher (default: mpirun)
+#   MAX_OTHERS   cores other processes may use during a timed run (0.1)
+#   RETRIES      repeats of a timed run that exceeded MAX_OTHERS (3)
+#   QUIET_WAIT   seconds to wait for a quiet machine before a timed run (300)
+#   WAIT_TOTAL   seconds of waiting in all, then no more waits or repeats (1800)
 #
 # Only a full run of all rows overwrites bench/cost/results.md and cost.png;
 # --quick or --styles write them into the output folder (bench/cost/out/).
@@ -43,13 +47,17 @@ N=30
 NMEM=4          # baseline block for the memory difference
 STEPS=200
 REPS=3
+MAX_OTHERS=${MAX_OTHERS:-0.1}
+RETRIES=${RETRIES:-3}
+QUIET_WAIT=${QUIET_WAIT:-300}
+WAIT_TOTAL=${WAIT_TOTAL:-1800}
 ONLY=""
 LMP_BIN=${LMP:-}
 
 while [ $# -gt 0 ]; do
   case $1 in
     --lmp)    LMP_BIN=$2; shift 2 ;;
-    --quick)  N=12; REPS=1; shift ;;
+    --quick)  N=12; REPS=1; RETRIES=0; WAIT_TOTAL=0; shift ;;
     --styles) ONLY=$2; shift 2 ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
     *) echo "run.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
@@ -68,6 +76,10 @@ LMP_BIN=$(cd "$(dirname "$LMP_BIN")" && pwd)/$(basename "$LMP_BIN")
 command -v gnuplot >/dev/null || echo "run.sh: no gnuplot, skipping the chart" >&2
 
 MPIRUN=${MPIRUN:-mpirun}
+MPIFLAGS=()
+# Open MPI pins rank 0 to core 0 in every job; next to other jobs that stacks
+# them on one core while the other idles: let the kernel place the ranks
+if "$MPIRUN" --version 2>/dev/null | grep -q 'Open MPI'; then MPIFLAGS=(--bind-to none); fi
 # Open MPI refuses root unless told; CI and our machines run as root
 if [ "$(id -u)" = 0 ]; then
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -95,26 +107,52 @@ done
 YARD=$(trim "${STYLES[0]%%|*}")
 
 mkdir -p "$OUT"
-rm -f "$OUT"/log.* "$OUT"/*.rss "$OUT"/*.stdout
+rm -f "$OUT"/log.* "$OUT"/*.rss "$OUT"/*.cpu "$OUT"/*.stdout "$OUT"/*.best
 T0=$SECONDS
-# other work on the machine skews every number: say so up front
-LOAD0=$(cut -d ' ' -f 1 /proc/loadavg)
-awk -v l="$LOAD0" 'BEGIN {exit !(l > 0.3)}' &&
-  echo "run.sh: warning: load average $LOAD0 at start, timings may be skewed" >&2
-declare -A FAILED=()
+HZ=$(getconf CLK_TCK)
+declare -A FAILED=() OTHERS=()
+
+# The machine may be shared (a developer building and testing next to the
+# benchmark); its vCPUs share the hardware, so even a run that kept its own
+# core at ~99% CPU use comes out 30-50% slower. Hence: count all busy CPU
+# time of the machine during a run, subtract the run's own, and repeat runs
+# during which others used more than MAX_OTHERS cores.
+busy_s() { awk -v hz="$HZ" '/^cpu / {print ($2 + $3 + $4 + $7 + $8 + $9) / hz}' /proc/stat; }
+
+# cores used by others over the next 5 s
+others_now() {
+  local b0; b0=$(busy_s); sleep 5
+  awk -v b0="$b0" -v b1="$(busy_s)" 'BEGIN {printf "%.2f", (b1 - b0) / 5}'
+}
+
+# WAITED: total seconds spent waiting; past WAIT_TOTAL the benchmark stops
+# waiting and repeating, so that a machine that stays busy still gets a result
+WAITED=0
+wait_quiet() {
+  local waited=0 o
+  while [ "$waited" -lt "$QUIET_WAIT" ] && [ "$WAITED" -lt "$WAIT_TOTAL" ]; do
+    o=$(others_now)
+    awk -v o="$o" -v m="$MAX_OTHERS" 'BEGIN {exit !(o <= m)}' && return 0
+    [ "$waited" = 0 ] && echo "run.sh: others use $o cores, waiting for a quiet machine" >&2
+    waited=$((waited + 5)); WAITED=$((WAITED + 5))
+  done
+  [ "$waited" -gt 0 ] && echo "run.sh: machine still busy after ${waited} s, running anyway" >&2
+  return 0
+}
 
 # run_lmp TAG NAME NP NSIDE STEPS [extra -var ...]
-# Runs from $HERE (decks include scene.inc by relative path). 1-rank runs are
-# wrapped in GNU time inside mpirun so %M is the peak RSS of lmp itself,
-# not of the launcher.
+# Runs from $HERE (decks include scene.inc by relative path). The inner GNU
+# time of 1-rank runs gives the peak RSS of lmp itself, not of the launcher;
+# the outer one the CPU time of the whole job, for OTHERS[TAG].
 run_lmp() {
   local tag=$1 name=$2 np=$3 nside=$4 steps=$5; shift 5
-  local wrap=()
+  local wrap=() extra=() b0 b1
   [ "$np" = 1 ] && wrap=(/usr/bin/time -f %M -o "$OUT/$tag.rss")
-  local -a extra
   read -r -a extra <<<"${EXTRA[$name]}"
-  printf '[%4ds] %-14s %-10s np=%s N=%s\n' $((SECONDS - T0)) "$name" "$tag" "$np" "$nside" >&2
-  if ! (cd "$HERE" && "$MPIRUN" -np "$np" "${wrap[@]}" "$LMP_BIN" -in "in.$name" \
+  printf '[%4ds] %-14s %-16s np=%s N=%s\n' $((SECONDS - T0)) "$name" "$tag" "$np" "$nside" >&2
+  b0=$(busy_s)
+  if ! (cd "$HERE" && /usr/bin/time -f '%e %U %S' -o "$OUT/$tag.cpu" \
+          "$MPIRUN" "${MPIFLAGS[@]}" -np "$np" "${wrap[@]}" "$LMP_BIN" -in "in.$name" \
           -var N "$nside" -var steps "$steps" "$@" "${PLUGIN_ARGS[@]}" "${extra[@]}" \
           -log "$OUT/log.$tag" -screen none) >"$OUT/$tag.stdout" 2>&1; then
     echo "run.sh: $name failed, see $OUT/log.$tag and $OUT/$tag.stdout" >&2
@@ -122,12 +160,33 @@ run_lmp() {
     FAILED[$name]=1
     return 1
   fi
+  b1=$(busy_s)
+  OTHERS[$tag]=$(tail -n 1 "$OUT/$tag.cpu" | awk -v b="$(awk -v a="$b0" -v c="$b1" 'BEGIN {print c - a}')" \
+                   '{o = (b - $2 - $3) / $1; printf "%.2f", o < 0 ? 0 : o}')
 }
 
-# "seconds atoms steps cpu%" from the timed run of a log; LAMMPS' CPU use
-# below ~99% means the run shared its core with something else
-loop_of() { awk '/^Loop time of/ {t=$4; s=$9; a=$12} /% CPU use with/ {c=$1}
-                 END {if (t != "") print t, a, s, c}' "$1"; }
+# timed TAG NAME NP NSIDE: a timed run, repeated while others disturbed it;
+# the least disturbed try is kept
+timed() {
+  local tag=$1 try best="" f
+  local files=("$OUT/log.$tag" "$OUT/$tag.cpu" "$OUT/$tag.rss")
+  for try in $(seq 0 "$RETRIES"); do
+    wait_quiet
+    run_lmp "$@" "$STEPS" || return 1
+    if [ -z "$best" ] || awk -v o="${OTHERS[$tag]}" -v b="$best" 'BEGIN {exit !(o < b)}'; then
+      best=${OTHERS[$tag]}
+      for f in "${files[@]}"; do [ -f "$f" ] && cp "$f" "$f.best"; done
+    fi
+    awk -v o="${OTHERS[$tag]}" -v m="$MAX_OTHERS" 'BEGIN {exit !(o <= m)}' && break
+    [ "$WAITED" -ge "$WAIT_TOTAL" ] && break
+    echo "run.sh: others used ${OTHERS[$tag]} cores during $tag$([ "$try" -lt "$RETRIES" ] && echo ', repeating')" >&2
+  done
+  for f in "${files[@]}"; do [ -f "$f.best" ] && mv "$f.best" "$f"; done
+  OTHERS[$tag]=$best
+}
+
+# "seconds atoms steps" from the timed run of a log
+loop_of() { awk '/^Loop time of/ {t=$4; s=$9; a=$12} END {if (t != "") print t, a, s}' "$1"; }
 median() { printf '%s\n' "$@" | sort -g | awk '{v[NR]=$1} END {
   if (NR == 0) exit; print (NR % 2) ? v[(NR+1)/2] : (v[NR/2] + v[NR/2+1]) / 2 }'; }
 
@@ -145,34 +204,40 @@ for name in "${NAMES[@]}"; do
 done
 for rep in $(seq 1 "$REPS"); do
   for name in "${NAMES[@]}"; do
-    [ -z "${FAILED[$name]:-}" ] && run_lmp "$name.r$rep" "$name" 1 "$N" "$STEPS" || true
+    [ -z "${FAILED[$name]:-}" ] && timed "$name.r$rep" "$name" 1 "$N" || true
   done
 done
 for name in "${NAMES[@]}"; do
-  [ -z "${FAILED[$name]:-}" ] && run_lmp "$name.np2" "$name" 2 "$N" "$STEPS" || true
+  [ -z "${FAILED[$name]:-}" ] && timed "$name.np2" "$name" 2 "$N" || true
 done
 WALL=$((SECONDS - T0))
 
 # reduce
-declare -A COST=() TIME1=() MEM=() SPEED=() RAW=()
+declare -A COST=() MEM=() SPEED=() RAW=()
 for name in "${NAMES[@]}"; do
   [ -n "${FAILED[$name]:-}" ] && continue
-  times=() rss=() costs=() cpus=()
+  times=() rss=() costs=() raw=()
   for rep in $(seq 1 "$REPS"); do
-    read -r t a s c < <(loop_of "$OUT/log.$name.r$rep")
-    times+=("$t"); cpus+=("$c"); rss+=("$(tail -n 1 "$OUT/$name.r$rep.rss")")
+    read -r t a s < <(loop_of "$OUT/log.$name.r$rep")
+    times+=("$t"); rss+=("$(tail -n 1 "$OUT/$name.r$rep.rss")")
+    raw+=("$t (${OTHERS[$name.r$rep]})")
     costs+=("$(awk -v t="$t" -v a="$a" -v s="$s" 'BEGIN {print t / (s * a) * 1e6}')")
   done
   atoms=$a
   COST[$name]=$(median "${costs[@]}")
-  TIME1[$name]=$(median "${times[@]}")
-  RAW[$name]="${times[*]} (CPU use ${cpus[*]})"
-  read -r _ a0 _ _ < <(loop_of "$OUT/log.$name.n$NMEM")
+  read -r _ a0 _ < <(loop_of "$OUT/log.$name.n$NMEM")
   MEM[$name]=$(awk -v r1="$(median "${rss[@]}")" -v r0="$(tail -n 1 "$OUT/$name.n$NMEM.rss")" \
                    -v a1="$atoms" -v a0="$a0" 'BEGIN {printf "%.0f", (r1 - r0) * 1024 / (a1 - a0)}')
-  read -r t2 _ _ c2 < <(loop_of "$OUT/log.$name.np2")
-  RAW[$name]+="; 2 ranks: $t2 (CPU use $c2)"
-  SPEED[$name]=$(awk -v a="${TIME1[$name]}" -v b="$t2" 'BEGIN {printf "%.2f", a / b}')
+  read -r t2 _ _ < <(loop_of "$OUT/log.$name.np2")
+  RAW[$name]="${raw[*]}; 2 ranks: $t2 (${OTHERS[$name.np2]})"
+  SPEED[$name]=$(awk -v a="$(median "${times[@]}")" -v b="$t2" 'BEGIN {printf "%.2f", a / b}')
+done
+# a number that was measured next to other work is marked, not hidden
+DISTURBED=0
+for tag in "${!OTHERS[@]}"; do
+  case $tag in *.r[0-9]*|*.np2)
+    awk -v o="${OTHERS[$tag]}" -v m="$MAX_OTHERS" 'BEGIN {exit !(o > m)}' && DISTURBED=$((DISTURBED + 1)) ;;
+  esac
 done
 
 # report
@@ -210,16 +275,20 @@ table() {
   echo
   table
   echo
-  echo "Loop times (s) of the 1-rank runs, then of the 2-rank run:"
+  echo "Loop times (s) of the 1-rank runs, then of the 2-rank run; in brackets the"
+  echo "cores that other processes used meanwhile (runs above $MAX_OTHERS were repeated):"
   echo
   for name in "${NAMES[@]}"; do
     [ -z "${FAILED[$name]:-}" ] && echo "- ${LABEL[$name]}: ${RAW[$name]}"
   done
+  if [ "$DISTURBED" -gt 0 ]; then
+    echo
+    echo "**Warning:** $DISTURBED timed runs shared the machine with other work; their numbers are high."
+  fi
   echo
   echo "Machine: $CPU, $(getconf _NPROCESSORS_ONLN) cores; $(uname -sr)"
   echo "Software: $LMPVER; $MPIVER"
-  echo "Date: $(date -u '+%Y-%m-%d %H:%M UTC'); whole benchmark: ${WALL} s;" \
-       "1-min load average before it: ${LOAD0}"
+  echo "Date: $(date -u '+%Y-%m-%d %H:%M UTC'); whole benchmark: ${WALL} s"
   echo
   echo "Reproduce: \`bench/cost/run.sh --lmp PATH/lmp\`"
 } >"$RES"

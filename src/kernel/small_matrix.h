@@ -160,3 +160,11 @@ inline Mat<3> embed(const Mat<2> &A, double zz)
 }
 
 } // namespace mps
+
+namespace mps {
+
+// Identities for D = 3 (and for 2D in-plane blocks), so dimension-generic code can call both.
+inline Mat<3> embed(const Mat<3> &A, double) { return A; }
+inline Mat<2> in_plane(const Mat<2> &A) { return A; }
+
+} // namespace mps

@@ -1,0 +1,51 @@
+# Decks run by lmp under mpirun through the loaded plugin (see cmake/MPSDeckTest.cmake).
+include(MPSDeckTest)
+
+# Regression and decomposition: in.elastic on 1, 2 and 4 ranks, newton on and off, and
+# continued from a restart file, each compared with the reference dump made on 1 rank:
+#   lmp -in in.elastic -var src .. -var plugin mpsplugin.so -var dim D -var form F \
+#       -var out elastic.D.F.dump          (run inside reference/)
+# Tolerance rtol 1e-9 on every column (positions, velocities, forces); the results are in fact
+# bitwise equal because all family sums run in atom-ID order.
+foreach(dim 2 3)
+  foreach(form tensor pairwise)
+    set(ref reference/elastic.${dim}.${form}.dump)
+    set(cmp "mps.dump:${ref}:--rtol 1e-9 --atol 1e-30")
+    set(vars "dim=${dim};form=${form}")
+    mps_add_deck_test(NAME decks.elastic${dim}d.${form}.np1 DECK in.elastic NP 1
+                      VARS "${vars}" COMPARE "${cmp}" LABELS regression)
+    mps_add_deck_test(NAME decks.elastic${dim}d.${form}.np2 DECK in.elastic NP 2
+                      VARS "${vars}" COMPARE "${cmp}" LABELS regression)
+    mps_add_deck_test(NAME decks.elastic${dim}d.${form}.np4 DECK in.elastic NP 4
+                      VARS "${vars}" COMPARE "${cmp}" LABELS regression)
+    mps_add_deck_test(NAME decks.elastic${dim}d.${form}.newton_off.np2 DECK in.elastic NP 2
+                      VARS "${vars};newton=off" COMPARE "${cmp}" LABELS regression)
+    mps_add_deck_test(NAME decks.elastic${dim}d.${form}.restart.np1 DECK in.elastic NP 1
+                      VARS "${vars};phase=restart"
+                      COMPARE "mps.dump:${ref}:--rtol 1e-9 --atol 1e-30 --frame last"
+                      LABELS regression restart)
+    mps_add_deck_test(NAME decks.elastic${dim}d.${form}.restart.np4 DECK in.elastic NP 4
+                      VARS "${vars};phase=restart"
+                      COMPARE "mps.dump:${ref}:--rtol 1e-9 --atol 1e-30 --frame last"
+                      LABELS regression restart)
+  endforeach()
+endforeach()
+
+# Validation against analytic results: the decks print "MPS CHECK PASS" or "MPS CHECK FAIL".
+set(elastic ${PROJECT_SOURCE_DIR}/examples/elastic)
+set(tool "period_tool=$<TARGET_FILE:mps_period>")
+foreach(mode P S)
+  mps_add_deck_test(NAME validation.wave.${mode}.tensor DECK ${elastic}/in.wave NP 2
+                    VARS "mode=${mode};form=tensor" CHECK_LOG "MPS CHECK PASS" LABELS validation)
+  mps_add_deck_test(NAME validation.wave.${mode}.pairwise_hex DECK ${elastic}/in.wave NP 2
+                    VARS "mode=${mode};form=pairwise;lat=hex" CHECK_LOG "MPS CHECK PASS"
+                    LABELS validation)
+endforeach()
+# Oscillating plate: H/l0 = 5, 10, 20 (bounds 5% at 10, 3% at 20, error falling with l0), and
+# the total-energy drift over 10 periods at H/l0 = 10 (bound 0.5%).
+mps_add_deck_test(NAME validation.plate.convergence DECK ${elastic}/in.plate_convergence NP 2
+                  VARS "${tool}" CHECK_LOG "MPS CHECK PASS plate convergence"
+                  LABELS validation TIMEOUT 1200)
+mps_add_deck_test(NAME validation.plate.energy_10_periods DECK ${elastic}/in.plate NP 2
+                  VARS "${tool};res=10;periods=10" CHECK_LOG "MPS CHECK PASS plate energy"
+                  LABELS validation TIMEOUT 1200)

@@ -1,0 +1,274 @@
+// Deck errors: every one must be raised on every rank with a message that names the problem.
+
+#include "mps_fixture.h"
+
+#include "atom.h"
+
+using namespace mpstest;
+
+namespace {
+
+class MPSDeckErrors : public MPSStyleTest {
+ protected:
+  void SetUp() override
+  {
+    MPSStyleTest::SetUp();
+    load_plugin();
+  }
+
+  // A material file in the temporary folder, removed at the end of the test.
+  std::string material_file(const std::string &stem, const std::string &text)
+  {
+    files.push_back(temp_path(stem));
+    write_text_file(files.back(), text);
+    return files.back();
+  }
+
+  void TearDown() override
+  {
+    MPSStyleTest::TearDown();
+    for (const auto &f : files) remove_file(f);
+  }
+
+  std::vector<std::string> files;
+};
+
+const std::string copper_block = R"(material Cu
+  density        8960
+  youngs_modulus 124e9
+  poisson_ratio  0.34
+end
+)";
+
+} // namespace
+
+TEST_F(MPSDeckErrors, UnitsMetalAgainstSiMaterialFile)
+{
+  units = "metal";
+  make_2d_block(6, 6);
+  command("pair_style mps/elastoplastic tensor plane_strain");
+  EXPECT_LAMMPS_ERROR("copper.mps:1: material file has UNITS: si but the simulation uses metal",
+                      command("pair_coeff 1 1 " + copper()));
+}
+
+TEST_F(MPSDeckErrors, UnitsMetalWithUntaggedFile)
+{
+  const auto file = material_file("untagged.mps", copper_block);
+  units = "metal";
+  make_2d_block(6, 6);
+  command("pair_style mps/elastoplastic tensor plane_strain");
+  command("pair_coeff 1 1 " + file + " Cu");
+  EXPECT_LAMMPS_ERROR("Pair style mps/elastoplastic requires units si .*not units metal",
+                      command("run 0"));
+}
+
+TEST_F(MPSDeckErrors, WrongUnitsTag)
+{
+  const auto file = material_file("metal.mps", "# UNITS: metal\n" + copper_block);
+  make_2d_block(6, 6);
+  command("pair_style mps/elastoplastic tensor plane_strain");
+  EXPECT_LAMMPS_ERROR("metal.mps:1: material file has UNITS: metal but the simulation uses si",
+                      command("pair_coeff 1 1 " + file + " Cu"));
+}
+
+TEST_F(MPSDeckErrors, NoAtomMap)
+{
+  atom_map = false;
+  make_2d_block(6, 6);
+  set_pair("tensor plane_strain");
+  EXPECT_LAMMPS_ERROR("Pair style mps/elastoplastic requires an atom map: use 'atom_modify map "
+                      "array'",
+                      command("run 0"));
+}
+
+TEST_F(MPSDeckErrors, KinematicsDoNotMatchDimension)
+{
+  make_2d_block(6, 6);
+  set_pair("tensor 3d");
+  EXPECT_LAMMPS_ERROR("mps/elastoplastic 3d does not match dimension 2: use plane_strain or "
+                      "plane_stress",
+                      command("run 0"));
+
+  open();
+  load_plugin();
+  make_3d_block(4, 4, 4);
+  set_pair("pairwise plane_strain");
+  EXPECT_LAMMPS_ERROR("mps/elastoplastic plane_strain does not match dimension 3: use 3d",
+                      command("run 0"));
+  set_pair("tensor plane_stress");
+  EXPECT_LAMMPS_ERROR("mps/elastoplastic plane_stress does not match dimension 3: use 3d",
+                      command("run 0"));
+}
+
+TEST_F(MPSDeckErrors, BadSettings)
+{
+  make_2d_block(6, 6);
+  const std::string ps = "pair_style mps/elastoplastic ";
+  EXPECT_LAMMPS_ERROR("Unknown pair_style mps/elastoplastic formulation 'lagrangian': use tensor "
+                      "or pairwise",
+                      command(ps + "lagrangian plane_strain"));
+  EXPECT_LAMMPS_ERROR("Unknown pair_style mps/elastoplastic kinematics 'plane': use plane_strain, "
+                      "plane_stress or 3d",
+                      command(ps + "tensor plane"));
+  EXPECT_LAMMPS_ERROR("Illegal pair_style mps/elastoplastic command: missing argument",
+                      command(ps + "tensor"));
+  EXPECT_LAMMPS_ERROR("Unknown pair_style mps/elastoplastic keyword 'radius'",
+                      command(ps + "tensor plane_strain radius 3.0"));
+  EXPECT_LAMMPS_ERROR("keyword 're' needs a value", command(ps + "tensor plane_strain re"));
+  EXPECT_LAMMPS_ERROR("Unknown pair_style mps/elastoplastic weight 'gauss'",
+                      command(ps + "tensor plane_strain weight gauss"));
+  EXPECT_LAMMPS_ERROR("hourglass must be >= 0", command(ps + "tensor plane_strain hourglass -1"));
+  EXPECT_LAMMPS_ERROR("break must be >= 1", command(ps + "tensor plane_strain break 0.9"));
+  EXPECT_LAMMPS_ERROR("re/length must be > 0", command(ps + "tensor plane_strain re/length 0"));
+}
+
+TEST_F(MPSDeckErrors, ReMustExceedOneSpacing)
+{
+  make_2d_block(6, 6);
+  const std::string ps = "pair_style mps/elastoplastic tensor plane_strain re ";
+  for (const char *re : {"1", "1.0", "0.5", "-2"})
+    EXPECT_LAMMPS_ERROR("pair_style mps/elastoplastic re must exceed 1 particle spacing",
+                        command(ps + re));
+  EXPECT_NO_THROW(command(ps + "1.05"));
+}
+
+TEST_F(MPSDeckErrors, TypeWithoutMaterial)
+{
+  ntypes = 2;
+  make_2d_block(6, 6);
+  command("pair_style mps/elastoplastic tensor plane_strain");
+  command("pair_coeff 1 1 " + copper());
+  // Pair::init() checks setflag before init_style() can name the type
+  EXPECT_LAMMPS_ERROR("All pair coeffs are not set|atom type 2 has no material", command("run 0"));
+}
+
+TEST_F(MPSDeckErrors, MaterialNotInFile)
+{
+  make_2d_block(6, 6);
+  command("pair_style mps/elastoplastic tensor plane_strain");
+  EXPECT_LAMMPS_ERROR("Material 'Unobtainium' not found in material file .*copper.mps",
+                      command("pair_coeff 1 1 " MPS_POTENTIALS_DIR "/copper.mps Unobtainium"));
+}
+
+TEST_F(MPSDeckErrors, MaterialFileMissing)
+{
+  make_2d_block(6, 6);
+  command("pair_style mps/elastoplastic tensor plane_strain");
+  EXPECT_LAMMPS_ERROR("Cannot open material file /nonexistent/cu.mps",
+                      command("pair_coeff 1 1 /nonexistent/cu.mps Cu"));
+}
+
+TEST_F(MPSDeckErrors, MaterialFileWithBadLine)
+{
+  const auto file = material_file("badline.mps", R"(# UNITS: si
+material Cu
+  density        8960
+  youngs_modulus 124 GPa
+  poisson_ratio  0.34
+end
+)");
+  make_2d_block(6, 6);
+  command("pair_style mps/elastoplastic tensor plane_strain");
+  EXPECT_LAMMPS_ERROR("Material file error: " + file +
+                          ":4: value 'GPa' of keyword 'youngs_modulus' is not a number",
+                      command("pair_coeff 1 1 " + file + " Cu"));
+
+  const auto unclosed = material_file("unclosed.mps", "material Cu\n density 8960\n");
+  EXPECT_LAMMPS_ERROR("Material file error: " + unclosed + ":1: material 'Cu' is not closed",
+                      command("pair_coeff 1 1 " + unclosed + " Cu"));
+}
+
+TEST_F(MPSDeckErrors, PairCoeffRanges)
+{
+  ntypes = 2;
+  make_2d_block(6, 6);
+  command("pair_style mps/elastoplastic tensor plane_strain");
+  EXPECT_LAMMPS_ERROR("pair_coeff 1 2 .*copper.mps: a material is assigned to types I I",
+                      command("pair_coeff 1 2 " + copper()));
+  EXPECT_LAMMPS_ERROR("a material is assigned to types I I",
+                      command("pair_coeff 1* 2 " + copper()));
+  EXPECT_LAMMPS_ERROR("expected 4 or 6 arguments, got 5",
+                      command("pair_coeff 1 1 " + copper() + " body"));
+  EXPECT_LAMMPS_ERROR("Unknown pair_coeff keyword 'part': expected 'body'",
+                      command("pair_coeff 1 1 " + copper() + " part 2"));
+  EXPECT_LAMMPS_ERROR("pair_coeff body id must be >= 1, got 0",
+                      command("pair_coeff 1 1 " + copper() + " body 0"));
+  EXPECT_LAMMPS_ERROR("contact between bodies is not implemented yet",
+                      command("pair_coeff 1 2 contact"));
+  EXPECT_NO_THROW(command("pair_coeff 1*2 1*2 " + copper()));
+}
+
+TEST_F(MPSDeckErrors, TwoBodiesNeedContact)
+{
+  ntypes = 2;
+  make_2d_block(6, 6);
+  command("pair_style mps/elastoplastic tensor plane_strain");
+  command("pair_coeff 1 1 " + copper() + " body 1");
+  command("pair_coeff 2 2 " + copper() + " body 2");
+  EXPECT_LAMMPS_ERROR("types of different bodies need contact, which is not implemented yet",
+                      command("run 0"));
+}
+
+// fix mps/plastic was a stub that refused every deck ("not implemented yet"). It is being
+// implemented (J2, tensor formulation, plane strain and 3D only), so accept the stub's message or
+// the implementation's, but never a deck it cannot handle: an error at the fix command or at
+// the latest when the run starts.
+TEST_F(MPSDeckErrors, FixPlasticRefusesUnsupportedDecks)
+{
+  make_2d_block(6, 6);
+  set_pair("pairwise plane_strain");
+  EXPECT_LAMMPS_ERROR("fix mps/plastic is not implemented yet|fix mps/plastic needs the tensor "
+                      "formulation",
+                      commands({"fix plastic all mps/plastic", "run 0"}));
+
+  open();
+  load_plugin();
+  make_2d_block(6, 6);
+  set_pair("tensor plane_stress");
+  EXPECT_LAMMPS_ERROR("fix mps/plastic is not implemented yet|fix mps/plastic: .*not plane_stress",
+                      commands({"fix plastic all mps/plastic", "run 0"}));
+}
+
+TEST_F(MPSDeckErrors, ComputeStrainNeedsTheTensorPairStyle)
+{
+  make_2d_block(6, 6);
+  EXPECT_LAMMPS_ERROR("Unknown compute mps/strain keyword 'stresses'",
+                      command("compute strain all mps/strain stresses"));
+  command("compute strain all mps/strain");
+  EXPECT_LAMMPS_ERROR("compute mps/strain requires pair_style mps/elastoplastic",
+                      command("run 0"));
+  set_pair("pairwise plane_strain");
+  EXPECT_LAMMPS_ERROR("compute mps/strain needs the tensor formulation", command("run 0"));
+}
+
+TEST_F(MPSDeckErrors, InvertedParticles)
+{
+  make_2d_block(6, 6);
+  set_pair("tensor plane_strain");
+  command("run 0");
+  map_positions({Vec3{-1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}}); // a mirror: det F = -1
+  EXPECT_LAMMPS_ERROR("Step 0: atom [0-9]+ is inverted \\(det F = -1 <= 0\\)", command("run 0"));
+}
+
+/* ----------------------------------------------------------------------
+   Errors found on one rank only: they must still be raised on every rank.
+------------------------------------------------------------------------- */
+
+namespace {
+class MPSCollectiveErrors : public MPSDeckErrors {};
+} // namespace
+
+TEST_F(MPSCollectiveErrors, IsolatedAtomHasNoFamily)
+{
+  // a 9 x 7 block and, 20 spacings away from it (far beyond re = 3 spacings), one more atom that
+  // only one rank owns
+  commands({"units si", "dimension 2", "boundary s s p", "atom_style atomic",
+            "atom_modify map array", "lattice sq " + num(L0),
+            "region box block 0 30 0 6 -0.5 0.5", "region block block 0 8 0 6 -0.5 0.5",
+            "create_box 1 box", "create_atoms 1 region block", "create_atoms 1 single 28 3 0",
+            "mass 1 " + num(RHO_CU * L0 * L0)});
+  ASSERT_EQ(natoms(), 9 * 7 + 1);
+  set_pair("tensor plane_strain");
+  EXPECT_LAMMPS_ERROR("Atom 64 has no family: no particle of its body lies within re",
+                      command("run 0"));
+}

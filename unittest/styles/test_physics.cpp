@@ -1,0 +1,326 @@
+// Physics of pair_style mps/elastoplastic at run 0 and in short runs, for both formulations in
+// 2D (plane strain, plane stress) and 3D.
+
+#include "mps_fixture.h"
+
+#include "fix.h"
+#include "modify.h"
+
+#include <cmath>
+
+using namespace mpstest;
+
+namespace {
+
+struct Case {
+  const char *form;
+  const char *kin;
+  int dim;
+};
+
+void PrintTo(const Case &c, std::ostream *os) { *os << c.form << " " << c.kin; }
+
+std::string case_name(const ::testing::TestParamInfo<Case> &info)
+{
+  return std::string(info.param.form) + "_" + info.param.kin;
+}
+
+const Case all_cases[] = {{"tensor", "plane_strain", 2},  {"pairwise", "plane_strain", 2},
+                          {"tensor", "plane_stress", 2},  {"pairwise", "plane_stress", 2},
+                          {"tensor", "3d", 3},            {"pairwise", "3d", 3}};
+
+class MPSPhysics : public MPSStyleTest, public ::testing::WithParamInterface<Case> {
+ protected:
+  void SetUp() override
+  {
+    MPSStyleTest::SetUp();
+    load_plugin();
+  }
+
+  bool tensor() const { return std::string(GetParam().form) == "tensor"; }
+
+  // The small block of the case: 12 x 8 (2D) or 6 x 6 x 6 (3D).
+  void make_block()
+  {
+    if (GetParam().dim == 2)
+      make_2d_block(12, 8);
+    else
+      make_3d_block(6, 6, 6);
+  }
+
+  void set_case_pair(const std::string &extra = "")
+  {
+    set_pair(std::string(GetParam().form) + " " + GetParam().kin + " " + extra);
+  }
+
+  // A small general deformation gradient (no symmetry, det != 1).
+  Mat3 deformation() const
+  {
+    if (GetParam().dim == 2) return {Vec3{1.001, 4e-4, 0}, Vec3{-2e-4, 0.9993, 0}, Vec3{0, 0, 1}};
+    return {Vec3{1.001, 4e-4, -3e-4}, Vec3{-2e-4, 0.9993, 5e-4}, Vec3{1e-4, -6e-4, 1.0008}};
+  }
+};
+
+Vec3 cross(const Vec3 &a, const Vec3 &b)
+{
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+// Net force and torque about the centroid, and the scales they are measured against.
+struct Balance {
+  double net_force, force_sum, torque, torque_sum;
+};
+
+Balance balance(const std::vector<Vec3> &x, const std::vector<Vec3> &f)
+{
+  Vec3 c{}, F{}, T{};
+  for (const auto &p : x)
+    for (int k = 0; k < 3; k++) c[k] += p[k] / x.size();
+  Balance b{};
+  for (size_t i = 0; i < x.size(); i++) {
+    const Vec3 r{x[i][0] - c[0], x[i][1] - c[1], x[i][2] - c[2]};
+    const Vec3 t = cross(r, f[i]);
+    for (int k = 0; k < 3; k++) {
+      F[k] += f[i][k];
+      T[k] += t[k];
+    }
+    b.force_sum += norm(f[i]);
+    b.torque_sum += norm(r) * norm(f[i]);
+  }
+  b.net_force = norm(F);
+  b.torque = norm(T);
+  return b;
+}
+
+} // namespace
+
+INSTANTIATE_TEST_SUITE_P(Cases, MPSPhysics, ::testing::ValuesIn(all_cases), case_name);
+
+namespace {
+class MPSTensorPhysics : public MPSPhysics {};
+class MPSPlanarPhysics : public MPSPhysics {};
+const Case tensor_cases[] = {all_cases[0], all_cases[2], all_cases[4]};
+const Case planar_cases[] = {all_cases[0], all_cases[1], all_cases[2], all_cases[3]};
+} // namespace
+
+INSTANTIATE_TEST_SUITE_P(Cases, MPSTensorPhysics, ::testing::ValuesIn(tensor_cases), case_name);
+INSTANTIATE_TEST_SUITE_P(Cases, MPSPlanarPhysics, ::testing::ValuesIn(planar_cases), case_name);
+
+// (a) The reference configuration is stress free.
+TEST_P(MPSPhysics, ReferenceConfigurationIsForceFree)
+{
+  make_block();
+  set_case_pair();
+  command("run 0");
+  const auto f = forces();
+  ASSERT_EQ(f.size(), static_cast<size_t>(natoms()));
+  EXPECT_GT(natoms(), 0);
+  EXPECT_LT(max_norm(f), 1e-12 * force_scale());
+  EXPECT_LE(std::fabs(evaluate("pe")), 1e-12 * energy_scale() * natoms());
+}
+
+// (b) A uniform affine deformation x -> G x: the corrected gradient is exact on every
+// non-degenerate family, so F = G on every particle, the interior is in equilibrium and only the
+// surface carries forces. The forces balance (momentum) and exert no torque (angular momentum).
+TEST_P(MPSPhysics, AffineDeformation)
+{
+  const int dim = GetParam().dim;
+  // the interior must be at least 2 re deep: the family of an interior particle and the
+  // families of its partners are then complete
+  const double re = dim == 2 ? 3.0 : 1.5;
+  if (dim == 2)
+    make_2d_block(20, 16);
+  else
+    make_3d_block(10, 10, 10);
+  set_case_pair("re " + num(re));
+  if (tensor()) command("compute strain all mps/strain");
+  command("run 0");
+  const auto x0 = positions();
+  const auto inner = interior(x0, 2 * re * L0);
+  ASSERT_GE(inner.size(), 8u);
+
+  const Mat3 G = deformation();
+  map_positions(G);
+  command("run 0");
+  const auto x = positions();
+  const auto f = forces();
+  for (size_t i = 0; i < x.size(); i++)
+    ASSERT_LT(norm(Vec3{x[i][0] - apply(G, x0[i])[0], x[i][1] - apply(G, x0[i])[1],
+                        x[i][2] - apply(G, x0[i])[2]}),
+              1e-15)
+        << "atom " << i + 1 << " was not moved";
+
+  const double fmax = max_norm(f);
+  EXPECT_GT(fmax, 1e-5 * force_scale()) << "the surface carries no force";
+  double finner = 0.0;
+  for (int i : inner) finner = std::max(finner, norm(f[i]));
+  EXPECT_LT(finner, 1e-8 * fmax) << inner.size() << " interior particles";
+
+  const auto b = balance(x, f);
+  EXPECT_LT(b.net_force, 1e-10 * b.force_sum);
+  EXPECT_LT(b.torque, 1e-10 * b.torque_sum);
+
+  if (!tensor()) return;
+  // Green-Lagrange strain E = (G^T G - I)/2 on every particle
+  const Mat3 C = multiply(transpose(G), G);
+  auto E = [&](int a, int b) { return 0.5 * (C[a][b] - (a == b ? 1.0 : 0.0)); };
+  const auto strain = peratom("strain");
+  ASSERT_EQ(strain.size(), x.size());
+  std::vector<double> expect;
+  if (dim == 2)
+    expect = {E(0, 0), E(1, 1), E(0, 1), E(0, 0) + E(1, 1)};
+  else
+    expect = {E(0, 0), E(1, 1), E(2, 2), E(0, 1), E(0, 2), E(1, 2), E(0, 0) + E(1, 1) + E(2, 2)};
+  int bad = 0;
+  for (size_t i = 0; i < strain.size(); i++)
+    for (size_t c = 0; c < expect.size(); c++)
+      if (!(std::fabs(strain[i][c] - expect[c]) < 1e-10)) {
+        if (bad++ < 5)
+          ADD_FAILURE() << "atom " << i + 1 << " strain column " << c + 1 << ": " << strain[i][c]
+                        << ", expected " << expect[c];
+      }
+  EXPECT_EQ(bad, 0);
+}
+
+// (b) A rigid rotation by 90 degrees about z: no strain, no force.
+TEST_P(MPSPhysics, RigidRotationIsStressFree)
+{
+  make_block();
+  set_case_pair();
+  if (tensor()) command("compute strain all mps/strain stress");
+  command("run 0");
+  const auto x0 = positions();
+  command("displace_atoms all rotate 0 0 0 0 0 1 90 units box");
+  command("run 0");
+  const auto x = positions();
+  // the block really turned: x' = -y, y' = x
+  for (size_t i = 0; i < x.size(); i++)
+    ASSERT_LT(std::fabs(x[i][0] + x0[i][1]) + std::fabs(x[i][1] - x0[i][0]), 1e-15);
+  EXPECT_LT(max_norm(forces()), 1e-10 * force_scale());
+  EXPECT_LT(std::fabs(evaluate("pe")), 1e-10 * energy_scale() * natoms());
+  if (!tensor()) return;
+  double emax = 0.0, smax = 0.0;
+  const size_t nstrain = GetParam().dim == 2 ? 5 : 8;
+  for (const auto &v : peratom("strain")) {
+    for (size_t c = 0; c < nstrain; c++) emax = std::max(emax, std::fabs(v[c]));
+    for (size_t c = nstrain; c < v.size(); c++) smax = std::max(smax, std::fabs(v[c]));
+  }
+  EXPECT_LT(emax, 1e-10);
+  EXPECT_LT(smax, 1e-10 * E_CU);
+}
+
+// (d) The pair style scatters no force to ghosts: newton_pair must not change anything.
+TEST_P(MPSPhysics, NewtonPairOnOffIdentical)
+{
+  std::vector<Vec3> f[2], x[2];
+  for (int pass = 0; pass < 2; pass++) {
+    open();
+    load_plugin();
+    command(pass == 0 ? "newton on" : "newton off");
+    make_block();
+    set_case_pair();
+    commands({"velocity all create 2e19 4928459 loop geom", "fix nve all nve",
+              "timestep 2e-8", "run 50"});
+    f[pass] = forces();
+    x[pass] = positions();
+  }
+  const double scale = max_norm(f[0]);
+  EXPECT_GT(scale, 0.0);
+  EXPECT_LE(max_abs_difference(f[0], f[1]), 1e-14 * scale);
+  EXPECT_LE(max_abs_difference(x[0], x[1]), 1e-14 * 12 * L0);
+}
+
+// The forces do not depend on the domain decomposition: the same run on two processor grids.
+// (Trivial with one rank; with several it moves the subdomain boundaries.)
+TEST_P(MPSPhysics, DecompositionIndependent)
+{
+  const int dim = GetParam().dim;
+  const std::string P = std::to_string(nprocs());
+  const std::vector<std::string> grids = {dim == 2 ? P + " 1 1" : P + " 1 1",
+                                          dim == 2 ? "1 " + P + " 1" : "1 1 " + P};
+  std::vector<Vec3> x[2];
+  for (int pass = 0; pass < 2; pass++) {
+    open();
+    load_plugin();
+    command("processors " + grids[pass]);
+    make_block();
+    set_case_pair();
+    commands({"velocity all create 2e19 8675309 loop geom", "fix nve all nve",
+              "timestep 2e-8", "neighbor 1e-4 bin", "neigh_modify every 5 delay 0 check no",
+              "run 60"});
+    x[pass] = positions();
+  }
+  EXPECT_EQ(max_abs_difference(x[0], x[1]), 0.0);
+}
+
+// (c) The energy of a small uniaxial strain eps_xx = eps is the linear-elastic
+// (lambda + 2 mu) eps^2 / 2 per unit volume (plane strain and 3D: the 3D lambda; plane stress:
+// lambda* of the plane-stress law). The tensor formulation's F is exact for an affine field on
+// every family, so every particle, not just the interior ones, has that energy. (The pairwise
+// energy depends on the fourth moments of the lattice, which are not isotropic.)
+TEST_P(MPSTensorPhysics, UniaxialStrainEnergyDensity)
+{
+  const int dim = GetParam().dim;
+  if (dim == 2)
+    make_2d_block(24, 16);
+  else
+    make_3d_block(10, 10, 10);
+  set_case_pair();
+  command("compute pe all pe/atom");
+  command("run 0");
+  const auto x0 = positions();
+  const double eps = 1e-4;
+  map_positions({Vec3{1 + eps, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}});
+  command("run 0");
+
+  const Lame c = copper_lame(GetParam().kin);
+  const double volume = std::pow(L0, dim);
+  const double expect = 0.5 * (c.lambda + 2 * c.mu) * eps * eps * volume;
+  const auto pe = peratom("pe");
+  ASSERT_EQ(pe.size(), x0.size());
+  const auto inner = interior(x0, 3.0 * L0);
+  ASSERT_GE(inner.size(), 8u);
+  for (int i : inner) EXPECT_NEAR(pe[i][0], expect, 1e-3 * expect) << "atom " << i + 1;
+  double total = 0.0;
+  for (const auto &e : pe) total += e[0];
+  EXPECT_NEAR(total, expect * natoms(), 1e-3 * expect * natoms());
+  EXPECT_NEAR(evaluate("pe"), total, 1e-9 * total);
+}
+
+// (e) Energy conservation of velocity Verlet, 500 steps at a hundredth of the stable time step
+// estimate l0 / c_P. The energy error of forces that are the exact gradient of the energy is the
+// integrator's O(dt^2) fluctuation: halving dt divides it by 4 (a force inconsistent with the
+// energy would leave an error that does not scale so).
+TEST_P(MPSPlanarPhysics, EnergyConservation)
+{
+  const Lame c = copper_lame(GetParam().kin);
+  const double dt_estimate = L0 / std::sqrt((c.lambda + 2 * c.mu) / RHO_CU);
+  const double fraction[2] = {0.02, 0.01};
+  double error[2] = {0.0, 0.0};
+  for (int pass = 0; pass < 2; pass++) {
+    open();
+    load_plugin();
+    make_2d_block(12, 8);
+    set_case_pair();
+    const int nsteps = pass == 0 ? 250 : 500; // the same time span
+    commands({"velocity all create 2e19 5812 loop geom", "fix nve all nve",
+              "timestep " + num(fraction[pass] * dt_estimate), "compute epot all pe",
+              "compute ekin all ke", "fix energy all vector 1 c_epot c_ekin",
+              "run " + std::to_string(nsteps)});
+    auto *history = lmp->modify->get_fix_by_id("energy");
+    ASSERT_NE(history, nullptr);
+    ASSERT_EQ(history->size_array_rows, nsteps + 1);
+    const double e0 = history->compute_array(0, 0) + history->compute_array(0, 1);
+    ASSERT_GT(e0, 0.0);
+    double pe_max = 0.0;
+    for (int n = 0; n <= nsteps; n++) {
+      const double pe = history->compute_array(n, 0), ke = history->compute_array(n, 1);
+      error[pass] = std::max(error[pass], std::fabs(pe + ke - e0) / e0);
+      pe_max = std::max(pe_max, pe);
+    }
+    EXPECT_GT(pe_max, 0.05 * e0) << "the velocity field did not strain the block";
+  }
+  EXPECT_LT(error[1], 1e-4);
+  EXPECT_GT(error[0] / error[1], 3.8);
+  EXPECT_LT(error[0] / error[1], 4.2);
+}
