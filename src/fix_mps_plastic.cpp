@@ -4,12 +4,14 @@
 
 #include "fix_mps_plastic.h"
 
+#include "fix_mps_reference.h"
 #include "pair_mps_elastoplastic.h"
 
 #include "atom.h"
 #include "error.h"
 #include "force.h"
 #include "memory.h"
+#include "modify.h"
 
 #include <cstring>
 
@@ -18,7 +20,7 @@ using namespace FixConst;
 
 FixMPSPlastic::FixMPSPlastic(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), state(nullptr), trial(nullptr), output(nullptr), initial_temperature(0.0),
-    hardening(Hardening::automatic)
+    hardening(Hardening::automatic), pairwise(false), fixref(nullptr)
 {
   for (int iarg = 3; iarg < narg; iarg += 2) {
     if (iarg + 1 >= narg) error->all(FLERR, "fix mps/plastic keyword '{}' needs a value", arg[iarg]);
@@ -80,11 +82,11 @@ void FixMPSPlastic::init()
 {
   auto *pair = dynamic_cast<PairMPSElastoplastic *>(force->pair_match("mps/elastoplastic", 1));
   if (!pair) error->all(FLERR, "fix mps/plastic requires pair_style mps/elastoplastic");
-  if (pair->formulation() != PairMPSElastoplastic::Formulation::tensor)
-    error->all(FLERR, "fix mps/plastic needs the tensor formulation (J2 plasticity)");
-  if (pair->kinematics() == mps::Kinematics::plane_stress)
-    error->all(FLERR, "fix mps/plastic: J2 plasticity is available in plane_strain and 3d, not "
-                      "plane_stress");
+  pairwise = pair->formulation() == PairMPSElastoplastic::Formulation::pairwise;
+  if (!pairwise && pair->kinematics() == mps::Kinematics::plane_stress)
+    error->all(FLERR, "fix mps/plastic: J2 plasticity of the tensor formulation is available in "
+                      "plane_strain and 3d, not plane_stress");
+  fixref = dynamic_cast<FixMPSReference *>(modify->get_fix_by_id("MPS_REFERENCE"));
 }
 
 // A negative temperature marks "not yet set": the pair fills in the material's reference
@@ -106,6 +108,8 @@ void FixMPSPlastic::end_of_step()
 {
   const int nlocal = atom->nlocal;
   for (int i = 0; i < nlocal; i++) memcpy(state[i], trial[i], NVALUES * sizeof(double));
+  // the pairwise formulation keeps a plastic extension per bond: [0] committed, [1] trial
+  if (pairwise && fixref) fixref->copy_pair_value(1, 0);
   fill_output();
 }
 

@@ -15,9 +15,10 @@ FixStyle(mps/plastic,FixMPSPlastic);
 
 namespace LAMMPS_NS {
 
-// Plastic state of MPS solids (J2, tensor formulation): per atom the inverse plastic right
-// Cauchy-Green tensor Cp^-1 (6 components), the equivalent plastic strain and the temperature,
-// plus the plastic work for the energy balance. Per-atom output: [1] equivalent plastic
+// Plastic state of MPS solids. Per atom: the inverse plastic right Cauchy-Green tensor Cp^-1
+// (6 components, tensor formulation), the equivalent plastic strain and the temperature, plus
+// the plastic work for the energy balance; per bond (pairwise formulation): the plastic
+// extension, kept with the family in FixMPSReference. Per-atom output: [1] equivalent plastic
 // strain, [2] temperature; global scalar: plastic work (dissipated energy). pair_style mps/elastoplastic computes the
 // step's update into the trial arrays; this fix commits it at the end of every step, so a
 // force evaluation repeated at the same positions (run setup, rerun) changes nothing. The
@@ -51,6 +52,8 @@ class FixMPSPlastic : public Fix {
   enum class Hardening { automatic, curve, johnson_cook } hardening;
 
  private:
+  bool pairwise;
+  class FixMPSReference *fixref;
   void init_state(int i);
   void fill_output();
 };

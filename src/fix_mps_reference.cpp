@@ -18,7 +18,7 @@ using namespace LAMMPS_NS;
 
 FixMPSReference::FixMPSReference(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), built(false), maxpartner(1), npartner(nullptr), partner(nullptr),
-    x0(nullptr), nbroken(0)
+    x0(nullptr), nbroken(0), npairvalues(0), pairvalues(nullptr)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix MPS_REFERENCE command: it is internal");
   restart_global = 1;
@@ -44,6 +44,7 @@ FixMPSReference::~FixMPSReference()
   memory->destroy(npartner);
   memory->destroy(partner);
   memory->destroy(x0);
+  memory->destroy(pairvalues);
 }
 
 void FixMPSReference::set_maxpartner(int n)
@@ -51,9 +52,40 @@ void FixMPSReference::set_maxpartner(int n)
   int all;
   MPI_Allreduce(&n, &all, 1, MPI_INT, MPI_MAX, world);
   if (all <= maxpartner) return;
+  // pair values are laid out by slot: move each atom's values to the wider stride
+  if (npairvalues > 0) {
+    double **grown = nullptr;
+    memory->create(grown, atom->nmax, all * npairvalues, "mps/reference:pairvalues");
+    for (int i = 0; i < atom->nmax; i++) {
+      memcpy(grown[i], pairvalues[i], sizeof(double) * maxpartner * npairvalues);
+      memset(grown[i] + maxpartner * npairvalues, 0,
+             sizeof(double) * (all - maxpartner) * npairvalues);
+    }
+    memory->destroy(pairvalues);
+    pairvalues = grown;
+  }
   maxpartner = all;
-  maxexchange = 5 + maxpartner;
+  maxexchange = 5 + maxpartner * (1 + npairvalues);
   memory->grow(partner, atom->nmax, maxpartner, "mps/reference:partner");
+}
+
+void FixMPSReference::set_pair_values(int n)
+{
+  if (n <= npairvalues) return;
+  memory->destroy(pairvalues);
+  npairvalues = n;
+  memory->create(pairvalues, atom->nmax, maxpartner * npairvalues, "mps/reference:pairvalues");
+  for (int i = 0; i < atom->nmax; i++)
+    memset(pairvalues[i], 0, sizeof(double) * maxpartner * npairvalues);
+  maxexchange = 5 + maxpartner * (1 + npairvalues);
+}
+
+void FixMPSReference::copy_pair_value(int from, int to)
+{
+  for (int i = 0; i < atom->nlocal; i++) {
+    double *v = pairvalues[i];
+    for (int k = 0; k < npartner[i]; k++) v[k * npairvalues + to] = v[k * npairvalues + from];
+  }
 }
 
 void FixMPSReference::build(NeighList *list, const std::function<bool(int, int)> &keep)
@@ -97,7 +129,10 @@ void FixMPSReference::build(NeighList *list, const std::function<bool(int, int)>
 
 void FixMPSReference::drop_partner(int i, int k)
 {
-  partner[i][k] = partner[i][--npartner[i]];
+  const int last = --npartner[i];
+  partner[i][k] = partner[i][last];
+  for (int v = 0; v < npairvalues; v++)
+    pairvalues[i][k * npairvalues + v] = pairvalues[i][last * npairvalues + v];
   nbroken++;
 }
 
@@ -105,7 +140,8 @@ double FixMPSReference::memory_usage()
 {
   const int nmax = atom->nmax;
   return (double) nmax * sizeof(int) + (double) nmax * maxpartner * sizeof(tagint) +
-      (double) nmax * 3 * sizeof(double);
+      (double) nmax * 3 * sizeof(double) +
+      (double) nmax * maxpartner * npairvalues * sizeof(double);
 }
 
 void FixMPSReference::grow_arrays(int nmax)
@@ -113,6 +149,8 @@ void FixMPSReference::grow_arrays(int nmax)
   memory->grow(npartner, nmax, "mps/reference:npartner");
   memory->grow(partner, nmax, maxpartner, "mps/reference:partner");
   memory->grow(x0, nmax, 3, "mps/reference:x0");
+  if (npairvalues > 0)
+    memory->grow(pairvalues, nmax, maxpartner * npairvalues, "mps/reference:pairvalues");
 }
 
 void FixMPSReference::copy_arrays(int i, int j, int /*delflag*/)
@@ -120,6 +158,8 @@ void FixMPSReference::copy_arrays(int i, int j, int /*delflag*/)
   npartner[j] = npartner[i];
   memcpy(partner[j], partner[i], sizeof(tagint) * npartner[i]);
   memcpy(x0[j], x0[i], 3 * sizeof(double));
+  if (npairvalues > 0)
+    memcpy(pairvalues[j], pairvalues[i], sizeof(double) * npartner[i] * npairvalues);
 }
 
 int FixMPSReference::pack_exchange(int i, double *buf)
@@ -130,6 +170,7 @@ int FixMPSReference::pack_exchange(int i, double *buf)
   buf[m++] = x0[i][2];
   buf[m++] = npartner[i];
   for (int k = 0; k < npartner[i]; k++) buf[m++] = ubuf(partner[i][k]).d;
+  for (int v = 0; v < npartner[i] * npairvalues; v++) buf[m++] = pairvalues[i][v];
   return m;
 }
 
@@ -141,6 +182,7 @@ int FixMPSReference::unpack_exchange(int nlocal, double *buf)
   x0[nlocal][2] = buf[m++];
   npartner[nlocal] = static_cast<int>(buf[m++]);
   for (int k = 0; k < npartner[nlocal]; k++) partner[nlocal][k] = (tagint) ubuf(buf[m++]).i;
+  for (int v = 0; v < npartner[nlocal] * npairvalues; v++) pairvalues[nlocal][v] = buf[m++];
   return m;
 }
 
@@ -180,10 +222,11 @@ int FixMPSReference::unpack_border(int n, int first, double *buf)
 void FixMPSReference::write_restart(FILE *fp)
 {
   if (comm->me == 0) {
-    double list[6] = {1.0, built ? 1.0 : 0.0, (double) maxpartner, prd0[0], prd0[1], prd0[2]};
-    int size = 6 * sizeof(double);
+    double list[7] = {1.0, built ? 1.0 : 0.0, (double) maxpartner, prd0[0], prd0[1], prd0[2],
+                      (double) npairvalues};
+    int size = 7 * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 6, fp);
+    fwrite(list, sizeof(double), 7, fp);
   }
 }
 
@@ -193,6 +236,7 @@ void FixMPSReference::restart(char *buf)
   built = list[1] > 0.5;
   set_maxpartner(static_cast<int>(list[2]));
   for (int d = 0; d < 3; d++) prd0[d] = list[3 + d];
+  set_pair_values(static_cast<int>(list[6]));
 }
 
 int FixMPSReference::pack_restart(int i, double *buf)
@@ -204,6 +248,7 @@ int FixMPSReference::pack_restart(int i, double *buf)
   buf[m++] = x0[i][2];
   buf[m++] = npartner[i];
   for (int k = 0; k < npartner[i]; k++) buf[m++] = ubuf(partner[i][k]).d;
+  for (int v = 0; v < npartner[i] * npairvalues; v++) buf[m++] = pairvalues[i][v];
   buf[0] = m;
   return m;
 }
@@ -220,8 +265,9 @@ void FixMPSReference::unpack_restart(int nlocal, int nth)
   npartner[nlocal] = static_cast<int>(extra[nlocal][m++]);
   for (int k = 0; k < npartner[nlocal]; k++)
     partner[nlocal][k] = (tagint) ubuf(extra[nlocal][m++]).i;
+  for (int v = 0; v < npartner[nlocal] * npairvalues; v++) pairvalues[nlocal][v] = extra[nlocal][m++];
 }
 
-int FixMPSReference::size_restart(int i) { return 5 + npartner[i]; }
+int FixMPSReference::size_restart(int i) { return 5 + npartner[i] * (1 + npairvalues); }
 
-int FixMPSReference::maxsize_restart() { return 5 + maxpartner; }
+int FixMPSReference::maxsize_restart() { return 5 + maxpartner * (1 + npairvalues); }

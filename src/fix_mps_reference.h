@@ -46,6 +46,10 @@ class FixMPSReference : public Fix {
   void build(class NeighList *list, const std::function<bool(int, int)> &keep);
   // Drop partner slot k of atom i (a broken bond).
   void drop_partner(int i, int k);
+  // Reserve n values per partner (bond state that moves with the family), zero-initialised.
+  void set_pair_values(int n);
+  // Copy pair value `from` to `to` for every bond of the owned atoms (commit a trial state).
+  void copy_pair_value(int from, int to);
 
   bool built;      // families exist (from setup or a restart file)
   int maxpartner;  // global maximum family size
@@ -54,6 +58,8 @@ class FixMPSReference : public Fix {
   double **x0;     // reference positions (owned and ghost atoms)
   bigint nbroken;  // bonds dropped on this rank since the start
   double prd0[3];  // box lengths when the families were made (minimum image of X0_j - X0_i)
+  int npairvalues; // values per partner
+  double **pairvalues; // [atom][partner slot * npairvalues + value]
 
  private:
   void set_maxpartner(int);

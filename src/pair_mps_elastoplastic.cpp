@@ -9,6 +9,7 @@
 #include "kernel/hyperelastic.h"
 #include "kernel/j2.h"
 #include "kernel/pairwise.h"
+#include "kernel/pairwise_plasticity.h"
 #include "kernel/tensor.h"
 
 #include "atom.h"
@@ -38,7 +39,8 @@ PairMPSElastoplastic::PairMPSElastoplastic(LAMMPS *lmp) :
     type_spacing(nullptr), re_pair(nullptr), fixref(nullptr), plastic(nullptr), list_family(nullptr),
     nmax_cache(0), cache_offset(nullptr), cache_j(nullptr), cache_capacity(0), cache_stamp(-1),
     nmax_atom(0), volume(nullptr), n0(nullptr), shape_inv(nullptr), hg_stiffness(nullptr),
-    defgrad(nullptr), kirchhoff(nullptr), theta(nullptr), coef(nullptr), ncoef(0)
+    defgrad(nullptr), kirchhoff(nullptr), theta(nullptr), coef(nullptr), ncoef(0), comm_first(0),
+    comm_count(0)
 {
   single_enable = 0;
   restartinfo = 0;
@@ -317,8 +319,11 @@ void PairMPSElastoplastic::init_style()
   plastic = plastic_fixes.empty() ? nullptr : dynamic_cast<FixMPSPlastic *>(plastic_fixes[0]);
   if (plastic) select_hardening();
 
-  ncoef = form == Formulation::tensor ? dim * dim + 1 : 2;
-  comm_forward = ncoef;
+  if (plastic && form == Formulation::pairwise) fixref->set_pair_values(2);
+  ncoef = form == Formulation::tensor ? dim * dim + 1 : (plastic ? 4 : 2);
+  comm_count = form == Formulation::tensor ? ncoef : 2;
+  comm_forward = comm_count;
+  nmax_atom = 0; // coef may need more columns: reallocate per-atom arrays
   print_laws();
 }
 
@@ -606,12 +611,34 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
     }
   } else {
     if (dim == 2) {
-      MPS_DISPATCH(compute_pairwise, 2)
+      if (plastic) {
+        MPS_DISPATCH(compute_pairwise, 2, , true)
+      } else {
+        MPS_DISPATCH(compute_pairwise, 2, , false)
+      }
     } else {
-      MPS_DISPATCH(compute_pairwise, 3)
+      if (plastic) {
+        MPS_DISPATCH(compute_pairwise, 3, , true)
+      } else {
+        MPS_DISPATCH(compute_pairwise, 3, , false)
+      }
     }
   }
 #undef MPS_DISPATCH
+}
+
+// Each pair is visited from both ends: tally half the pair virial per visit.
+template <int D>
+void PairMPSElastoplastic::tally_half_virial(int i, const double *dx, const double *fij)
+{
+  const double fx = fij[0], fy = fij[1], fz = D == 3 ? fij[D - 1] : 0.0;
+  const double delx = -dx[0], dely = -dx[1], delz = D == 3 ? -dx[D - 1] : 0.0;
+  const double v[6] = {0.5 * delx * fx, 0.5 * dely * fy, 0.5 * delz * fz,
+                       0.5 * delx * fy, 0.5 * delx * fz, 0.5 * dely * fz};
+  if (vflag_global)
+    for (int n = 0; n < 6; n++) virial[n] += v[n];
+  if (vflag_atom)
+    for (int n = 0; n < 6; n++) vatom[i][n] += v[n];
 }
 
 // Kirchhoff stress and strain energy density of one particle: neo-Hookean, or J2 with the
@@ -776,102 +803,164 @@ void PairMPSElastoplastic::compute_tensor()
       double fij[D];
       mps::tensor_pair_force<D>(ci, cj, w, X, dx, fij);
       for (int a = 0; a < D; a++) fi[a] += fij[a];
-      if constexpr (VFLAG) {
-        // each pair is visited from both ends: half the pair virial per visit
-        const double fx = fij[0], fy = fij[1], fz = D == 3 ? fij[D - 1] : 0.0;
-        const double delx = -dx[0], dely = -dx[1], delz = D == 3 ? -dx[D - 1] : 0.0;
-        double v[6] = {0.5 * delx * fx, 0.5 * dely * fy, 0.5 * delz * fz,
-                       0.5 * delx * fy, 0.5 * delx * fz, 0.5 * dely * fz};
-        if (vflag_global)
-          for (int n = 0; n < 6; n++) virial[n] += v[n];
-        if (vflag_atom)
-          for (int n = 0; n < 6; n++) vatom[i][n] += v[n];
-      }
+      if constexpr (VFLAG) tally_half_virial<D>(i, dx, fij);
     }
     for (int a = 0; a < D; a++) f[i][a] += fi[a];
   }
 }
 
-template <int D, bool EFLAG, bool VFLAG, bool PERIODIC>
+// Plastic flow of one particle in the pairwise formulation: the flow functor of its material
+// evaluated at its committed state; writes the trial per-particle state for fix mps/plastic.
+template <class Return>
+static mps::PairwisePlasticResult pairwise_flow(const Return &ret, double alpha_n, double T_n,
+                                                double dt, bool jc,
+                                                const mps::TabulatedHardening &curve,
+                                                const mps::JohnsonCookHardening &johnson_cook)
+{
+  if (jc)
+    return ret([&](double da, double &sy, double &dsy) {
+      johnson_cook.eval_increment(alpha_n, da, dt, T_n, sy, dsy);
+    });
+  return ret([&](double da, double &sy, double &dsy) { curve.eval(alpha_n + da, sy, dsy); });
+}
+
+template <int D, bool EFLAG, bool VFLAG, bool PERIODIC, bool PLASTIC>
 void PairMPSElastoplastic::compute_pairwise()
 {
   const int nlocal = atom->nlocal;
   double **x = atom->x;
   double **f = atom->f;
   const int *type = atom->type;
+  // coef columns: [0] c_vol [1] c_dev, and with plasticity [2] theta [3] delta
+  const int npv = PLASTIC ? fixref->npairvalues : 0;
 
-  // pass 1: volumetric strain and coefficients
-  for (int i = 0; i < nlocal; i++) {
-    const int itype = type[i];
-    double sum_we = 0.0, sum_we2 = 0.0;
-    for (int c = cache_offset[i]; c < cache_offset[i + 1]; c++) {
-      const int j = cache_j[c];
-      double X[D];
-      reference_vector<D, PERIODIC>(i, j, X);
-      double r02 = 0.0, r2 = 0.0;
-      for (int a = 0; a < D; a++) {
-        const double d = x[j][a] - x[i][a];
-        r02 += X[a] * X[a];
-        r2 += d * d;
-      }
-      const double r0 = std::sqrt(r02);
-      const double w = mps::weight(weight_kind, r0, re_pair[itype][type[j]]);
-      const double eps = std::sqrt(r2) / r0 - 1.0;
-      sum_we += w * eps;
-      if constexpr (EFLAG) sum_we2 += w * eps * eps;
+  auto pair_strain = [&](int i, int j, double &r0, double &w, double *dx) {
+    double X[D];
+    reference_vector<D, PERIODIC>(i, j, X);
+    double r02 = 0.0, r2 = 0.0;
+    for (int a = 0; a < D; a++) {
+      dx[a] = x[j][a] - x[i][a];
+      r02 += X[a] * X[a];
+      r2 += dx[a] * dx[a];
     }
-    const auto &law = laws[type_material[itype]];
-    const double th = D * sum_we / n0[i];
-    theta[i] = th;
-    const auto p = mps::pairwise_coefficients(th, n0[i], volume[i], law.bulk_pairwise,
-                                              law.elastic.mu, D);
-    coef[i][0] = p.c_vol;
-    coef[i][1] = p.c_dev;
-    if constexpr (EFLAG) {
-      const double e = mps::pairwise_energy(th, n0[i], volume[i], law.bulk_pairwise,
+    r0 = std::sqrt(r02);
+    w = mps::weight(weight_kind, r0, re_pair[type[i]][type[j]]);
+    return std::sqrt(r2) / r0 - 1.0;
+  };
+
+  // pass 1: volumetric strain (and, with plasticity, the particle's radial-return fraction)
+  for (int i = 0; i < nlocal; i++) {
+    double sum_we = 0.0;
+    for (int c = cache_offset[i]; c < cache_offset[i + 1]; c++) {
+      double r0, w, dx[D];
+      const double eps = pair_strain(i, cache_j[c], r0, w, dx);
+      sum_we += w * eps;
+    }
+    theta[i] = D * sum_we / n0[i];
+    if constexpr (PLASTIC) {
+      const auto &law = laws[type_material[type[i]]];
+      const double *pv = fixref->pairvalues[i];
+      double sum_wee = 0.0;
+      for (int c = cache_offset[i]; c < cache_offset[i + 1]; c++) {
+        double r0, w, dx[D];
+        const double eps = pair_strain(i, cache_j[c], r0, w, dx);
+        const double ee = eps - theta[i] / D - pv[(c - cache_offset[i]) * npv];
+        sum_wee += w * ee * ee;
+      }
+      double *st = plastic->state[i];
+      double *tr = plastic->trial[i];
+      if (st[7] < 0.0) st[7] = law.data.reference_temperature;
+      const double mu = law.elastic.mu, nn = n0[i];
+      const auto r = pairwise_flow(
+          [&](const auto &flow) { return mps::pairwise_return(sum_wee, nn, D, mu, flow); }, st[6],
+          st[7], update->dt, law.flow == MaterialLaw::Flow::johnson_cook, law.curve, law.jc);
+      const double work = r.sigma_y * r.dalpha;
+      const double rho_cp = law.data.density * law.data.specific_heat;
+      tr[6] = st[6] + r.dalpha;
+      tr[7] = st[7] + (rho_cp > 0.0 ? law.data.taylor_quinney * work / rho_cp : 0.0);
+      tr[8] = st[8] + volume[i] * work;
+      coef[i][2] = theta[i];
+      coef[i][3] = r.delta;
+    } else {
+      const auto &law = laws[type_material[type[i]]];
+      const auto p = mps::pairwise_coefficients(theta[i], n0[i], volume[i], law.bulk_pairwise,
+                                                law.elastic.mu, D, 0.0);
+      coef[i][0] = p.c_vol;
+      coef[i][1] = p.c_dev;
+    }
+  }
+
+  if constexpr (PLASTIC) {
+    // bond plastic extensions: both ends apply the mean of their returns, so the two copies of a
+    // bond's state stay equal and the pair forces need no per-bond communication
+    comm_first = 2;
+    comm->forward_comm(this);
+    for (int i = 0; i < nlocal; i++) {
+      const auto &law = laws[type_material[type[i]]];
+      double *pv = fixref->pairvalues[i];
+      const double th_i = coef[i][2], dl_i = coef[i][3];
+      double sum_wee = 0.0, sum_we2 = 0.0;
+      for (int c = cache_offset[i]; c < cache_offset[i + 1]; c++) {
+        const int j = cache_j[c];
+        double r0, w, dx[D];
+        const double eps = pair_strain(i, j, r0, w, dx);
+        double *p = pv + (c - cache_offset[i]) * npv;
+        const double pn = p[0] + 0.5 * (dl_i * (eps - th_i / D - p[0]) +
+                                        coef[j][3] * (eps - coef[j][2] / D - p[0]));
+        p[1] = pn;
+        const double ee = eps - th_i / D - pn;
+        sum_wee += w * ee;
+        if constexpr (EFLAG) sum_we2 += w * ee * ee;
+      }
+      const auto pc = mps::pairwise_coefficients(th_i, n0[i], volume[i], law.bulk_pairwise,
+                                                 law.elastic.mu, D, sum_wee);
+      coef[i][0] = pc.c_vol;
+      coef[i][1] = pc.c_dev;
+      if constexpr (EFLAG) {
+        const double e = volume[i] * (0.5 * law.bulk_pairwise * th_i * th_i +
+                                      0.5 * law.elastic.mu * (D + 2) * D / n0[i] * sum_we2);
+        if (eflag_global) eng_vdwl += e;
+        if (eflag_atom) eatom[i] += e;
+      }
+    }
+  } else if constexpr (EFLAG) {
+    for (int i = 0; i < nlocal; i++) {
+      const auto &law = laws[type_material[type[i]]];
+      double sum_we2 = 0.0;
+      for (int c = cache_offset[i]; c < cache_offset[i + 1]; c++) {
+        double r0, w, dx[D];
+        const double eps = pair_strain(i, cache_j[c], r0, w, dx);
+        sum_we2 += w * eps * eps;
+      }
+      const double e = mps::pairwise_energy(theta[i], n0[i], volume[i], law.bulk_pairwise,
                                             law.elastic.mu, D, sum_we2);
       if (eflag_global) eng_vdwl += e;
       if (eflag_atom) eatom[i] += e;
     }
   }
 
+  comm_first = 0;
   comm->forward_comm(this);
 
   // pass 2: central pair forces on the owned particles
   for (int i = 0; i < nlocal; i++) {
-    const int itype = type[i];
     const mps::PairwiseParticle pi{theta[i], coef[i][0], coef[i][1]};
+    const double *pv = PLASTIC ? fixref->pairvalues[i] : nullptr;
     double fi[D] = {};
     for (int c = cache_offset[i]; c < cache_offset[i + 1]; c++) {
       const int j = cache_j[c];
-      double X[D], dx[D];
-      reference_vector<D, PERIODIC>(i, j, X);
-      double r02 = 0.0, r2 = 0.0;
-      for (int a = 0; a < D; a++) {
-        dx[a] = x[j][a] - x[i][a];
-        r02 += X[a] * X[a];
-        r2 += dx[a] * dx[a];
-      }
-      const double r0 = std::sqrt(r02), r = std::sqrt(r2);
-      const double w = mps::weight(weight_kind, r0, re_pair[itype][type[j]]);
+      double r0, w, dx[D];
+      const double eps = pair_strain(i, j, r0, w, dx);
+      const double pe = PLASTIC ? pv[(c - cache_offset[i]) * npv + 1] : 0.0;
       const mps::PairwiseParticle pj{0.0, coef[j][0], coef[j][1]};
-      const double t = mps::pairwise_pair_tension(pi, pj, w, r / r0 - 1.0);
-      const double s = t / (r0 * r);
+      const double t = mps::pairwise_pair_tension(pi, pj, w, eps - pe);
+      const double s = t / (r0 * (eps + 1.0) * r0);
       double fij[D];
       for (int a = 0; a < D; a++) {
         fij[a] = s * dx[a];
         fi[a] += fij[a];
       }
-      if constexpr (VFLAG) {
-        const double fx = fij[0], fy = fij[1], fz = D == 3 ? fij[D - 1] : 0.0;
-        const double delx = -dx[0], dely = -dx[1], delz = D == 3 ? -dx[D - 1] : 0.0;
-        double v[6] = {0.5 * delx * fx, 0.5 * dely * fy, 0.5 * delz * fz,
-                       0.5 * delx * fy, 0.5 * delx * fz, 0.5 * dely * fz};
-        if (vflag_global)
-          for (int n = 0; n < 6; n++) virial[n] += v[n];
-        if (vflag_atom)
-          for (int n = 0; n < 6; n++) vatom[i][n] += v[n];
-      }
+      if constexpr (VFLAG) tally_half_virial<D>(i, dx, fij);
     }
     for (int a = 0; a < D; a++) f[i][a] += fi[a];
   }
@@ -883,8 +972,8 @@ int PairMPSElastoplastic::pack_forward_comm(int n, int *list, double *buf, int, 
 {
   int m = 0;
   for (int ii = 0; ii < n; ii++) {
-    const double *c = coef[list[ii]];
-    for (int k = 0; k < ncoef; k++) buf[m++] = c[k];
+    const double *c = coef[list[ii]] + comm_first;
+    for (int k = 0; k < comm_count; k++) buf[m++] = c[k];
   }
   return m;
 }
@@ -893,7 +982,7 @@ void PairMPSElastoplastic::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
   for (int i = first; i < first + n; i++)
-    for (int k = 0; k < ncoef; k++) coef[i][k] = buf[m++];
+    for (int k = 0; k < comm_count; k++) coef[i][comm_first + k] = buf[m++];
 }
 
 double PairMPSElastoplastic::memory_usage()

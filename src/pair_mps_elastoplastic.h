@@ -106,6 +106,7 @@ class PairMPSElastoplastic : public Pair {
   double *theta;
   double **coef;       // force coefficients, owned and ghost (forward communicated)
   int ncoef;
+  int comm_first, comm_count; // the columns of coef the next forward_comm sends
 
   bool needs_refresh() const;
   void grow_atom_arrays();
@@ -119,7 +120,8 @@ class PairMPSElastoplastic : public Pair {
   template <bool PLASTIC>
   bool tensor_stress(int i, const MaterialLaw &law, const mps::Mat<3> &F3, mps::Mat<3> &tau,
                      double &W);
-  template <int D, bool EFLAG, bool VFLAG, bool PERIODIC> void compute_pairwise();
+  template <int D, bool EFLAG, bool VFLAG, bool PERIODIC, bool PLASTIC> void compute_pairwise();
+  template <int D> void tally_half_virial(int i, const double *dx, const double *fij);
   template <int D, bool PERIODIC> void reference_vector(int i, int j, double *X) const;
 };
 

@@ -1,12 +1,15 @@
-// Finite-strain J2 plasticity with isotropic hardening: multiplicative split, neo-Hookean
-// elasticity in Simo's decoupled form (as in hyperelastic.h) and radial return on the
-// deviatoric Kirchhoff stress (Simo 1988; Simo & Hughes 1998, box 9.1). The state is the
-// inverse plastic right Cauchy-Green tensor Cp^-1 (so the trial elastic left Cauchy-Green
-// tensor is be = F Cp^-1 F^T, with no need for the previous F), the equivalent plastic strain
-// alpha and the temperature. Plastic flow is isochoric: det Cp^-1 stays 1.
+// Finite-strain J2 plasticity with isotropic hardening: multiplicative split, Hencky
+// (logarithmic) elasticity and the exponential-map radial return in principal logarithmic
+// stretches (Simo 1992, CMAME 99:61; Simo & Hughes 1998, ch. 9). In principal log strains the
+// return is the small-strain one, so it is exact for proportional loading whatever the step size.
+// The state is the inverse plastic right Cauchy-Green tensor Cp^-1 (the trial elastic left
+// Cauchy-Green tensor is be = F Cp^-1 F^T, so the previous F is not needed), the equivalent
+// plastic strain alpha and the temperature. Plastic flow is isochoric: det Cp^-1 stays 1.
+//   W = K/2 (ln J)^2 + mu |dev eps_e|^2,   tau = K ln J I + 2 mu dev eps_e,  eps_e = ln V_e.
 #pragma once
 
 #include "small_matrix.h"
+#include "symmetric_eigen.h"
 
 #include <cmath>
 
@@ -24,25 +27,26 @@ struct J2Result {
   double sigma_y;  // flow stress at the end of the step (0 if elastic)
 };
 
-// Solve q_trial - 3 mubar dalpha - sigma_y(dalpha) = 0 for dalpha >= 0 by Newton's method,
-// safeguarded by bisection (the residual decreases monotonically for hardening laws).
+// Solve q_trial - h dalpha - sigma_y(dalpha) = 0 for dalpha >= 0 by Newton's method,
+// safeguarded by bisection (the residual decreases monotonically for hardening laws). h is the
+// elastic stiffness of the equivalent stress against plastic strain: 3 mu for J2 in 3D.
 template <class Flow>
-inline double j2_plastic_increment(double q_trial, double mubar, const Flow &flow, double &sy)
+inline double j2_plastic_increment(double q_trial, double h, const Flow &flow, double &sy)
 {
-  double lo = 0.0, hi = q_trial / (3.0 * mubar);
+  double lo = 0.0, hi = q_trial / h;
   double dsy;
   flow(0.0, sy, dsy);
-  double da = (q_trial - sy) / (3.0 * mubar + dsy);
+  double da = (q_trial - sy) / (h + dsy);
   if (!(da > lo && da < hi)) da = 0.5 * (lo + hi);
   for (int it = 0; it < 60; ++it) {
     flow(da, sy, dsy);
-    const double g = q_trial - 3.0 * mubar * da - sy;
+    const double g = q_trial - h * da - sy;
     if (g > 0.0)
       lo = da;
     else
       hi = da;
     if (std::fabs(g) <= 1e-14 * q_trial) break;
-    double next = da + g / (3.0 * mubar + dsy);
+    double next = da + g / (h + dsy);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (next == da) break;
     da = next;
@@ -60,50 +64,48 @@ inline bool j2_update(const Mat<3> &F, double bulk, double mu, const Flow &flow,
   const double J = determinant(F);
   if (!(J > 0.0)) return false;
   const Mat<3> be = F * state.cp_inv * transpose(F);
-  const double scale = std::pow(J, -2.0 / 3.0);
-  Mat<3> bbar = scale * be;
-  const double Ie = trace(bbar) / 3.0;
-  Mat<3> s = mu * bbar;
-  for (int i = 0; i < 3; ++i) s.a[i][i] -= mu * Ie;
-  const double snorm = std::sqrt(contract(s, s));
-  const double q_trial = std::sqrt(1.5) * snorm;
+  double lam2[3];
+  Mat<3> V;
+  symmetric_eigen(be, lam2, V);
+  double eps[3];
+  for (int a = 0; a < 3; ++a) {
+    if (!(lam2[a] > 0.0)) return false;
+    eps[a] = 0.5 * std::log(lam2[a]);
+  }
+  const double lnJ = eps[0] + eps[1] + eps[2];
+  double dev[3];
+  for (int a = 0; a < 3; ++a) dev[a] = 2.0 * mu * (eps[a] - lnJ / 3.0);
+  const double q_trial =
+      std::sqrt(1.5 * (dev[0] * dev[0] + dev[1] * dev[1] + dev[2] * dev[2]));
 
   double sy0, dsy0;
   flow(0.0, sy0, dsy0);
   out.dalpha = 0.0;
   out.sigma_y = 0.0;
-  if (q_trial > sy0 && snorm > 0.0) {
-    const double mubar = mu * Ie;
+  if (q_trial > sy0) {
     double sy;
-    const double da = j2_plastic_increment(q_trial, mubar, flow, sy);
-    // radial return: s = s_trial (1 - 3 mubar da / q_trial)
-    const double shrink = 1.0 - 3.0 * mubar * da / q_trial;
-    s = shrink * s;
-    // bbar_e = s / mu + x I with x chosen so that det(bbar_e) = 1 (isochoric flow, Simo &
-    // Hughes 9.3.2): with A = s / mu traceless, det(A + x I) = x^3 - tr(A^2)/2 x + det A.
-    const Mat<3> A = (1.0 / mu) * s;
-    const double i2 = 0.5 * contract(A, A), detA = determinant(A);
-    double x = Ie;
-    for (int it = 0; it < 20; ++it) {
-      const double g = x * x * x - i2 * x + detA - 1.0;
-      const double step = g / (3.0 * x * x - i2);
-      x -= step;
-      if (std::fabs(step) <= 1e-15 * x) break;
+    const double da = j2_plastic_increment(q_trial, 3.0 * mu, flow, sy);
+    const double shrink = 1.0 - 3.0 * mu * da / q_trial;
+    for (int a = 0; a < 3; ++a) {
+      dev[a] *= shrink;
+      eps[a] = lnJ / 3.0 + dev[a] / (2.0 * mu);
     }
-    bbar = A;
-    for (int i = 0; i < 3; ++i) bbar.a[i][i] += x;
+    double b[3];
+    for (int a = 0; a < 3; ++a) b[a] = std::exp(2.0 * eps[a]);
     Mat<3> Finv;
     if (!invert(F, Finv)) return false;
-    state.cp_inv = (1.0 / scale) * (Finv * bbar * transpose(Finv));
+    state.cp_inv = Finv * spectral_compose(V, b) * transpose(Finv);
+    // det Cp^-1 = 1 holds in exact arithmetic; remove the round-off the log/exp pair adds
+    state.cp_inv = std::cbrt(1.0 / determinant(state.cp_inv)) * state.cp_inv;
     state.alpha += da;
     out.dalpha = da;
     out.sigma_y = sy;
   }
-  const double p = 0.5 * bulk * (J * J - 1.0);
-  out.tau = s;
-  for (int i = 0; i < 3; ++i) out.tau.a[i][i] += p;
-  out.energy =
-      0.5 * bulk * (0.5 * (J * J - 1.0) - std::log(J)) + 0.5 * mu * (trace(bbar) - 3.0);
+  double t[3];
+  for (int a = 0; a < 3; ++a) t[a] = bulk * lnJ + dev[a];
+  out.tau = spectral_compose(V, t);
+  out.energy = 0.5 * bulk * lnJ * lnJ +
+      (dev[0] * dev[0] + dev[1] * dev[1] + dev[2] * dev[2]) / (4.0 * mu);
   return true;
 }
 

@@ -15,23 +15,25 @@ namespace mps {
 
 struct PairwiseParticle {
   double theta; // volumetric strain
-  double c_vol; // V_i d / n0_i * (K theta_i - mu (d+2) theta_i / d)
+  double c_vol; // V_i d / n0_i * (K theta_i - mu (d+2) (theta_i / d + S_i / n0_i))
   double c_dev; // V_i d / n0_i * mu (d+2)
 };
 
+// S = sum_j w_ij (e_ij - p_ij) is zero in elasticity; with bond plastic extensions p_ij that do
+// not sum to zero it keeps the force the exact gradient of the energy (pairwise_plasticity.h).
 inline PairwiseParticle pairwise_coefficients(double theta, double n0, double volume, double bulk,
-                                              double mu, int d)
+                                              double mu, int d, double sum_w_elastic = 0.0)
 {
   PairwiseParticle p;
   p.theta = theta;
   const double s = volume * d / n0;
-  p.c_vol = s * (bulk - mu * (d + 2) / d) * theta;
+  p.c_vol = s * ((bulk - mu * (d + 2) / d) * theta - mu * (d + 2) * sum_w_elastic / n0);
   p.c_dev = s * mu * (d + 2);
   return p;
 }
 
 // Scalar dE/d eps_ij from both ends of the pair (divide by |X_ij| and multiply by e_ij for the
-// force on i).
+// force on i); eps is the elastic part of the pair strain (eps_ij - p_ij with plasticity).
 inline double pairwise_pair_tension(const PairwiseParticle &pi, const PairwiseParticle &pj,
                                     double w, double eps)
 {

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -27,7 +28,10 @@ std::vector<mps::CurvePoint> copper_curve()
 }
 
 // Plastic strain of curve point k: total strain minus the elastic strain s_k / E.
-double plastic_strain(const mps::CurvePoint &p) { return p.strain - p.stress / youngs; }
+double plastic_strain(const mps::CurvePoint &p)
+{
+  return p.strain - p.stress / youngs;
+}
 
 struct Flow {
   double sy, dsy;
@@ -144,10 +148,8 @@ TEST(Hardening, JohnsonCookMatchesHandComputedValues)
     double a, rate, T, sy;
   };
   const Case cases[] = {
-      {0.0, 1.0, 298.0, 90000000.0},
-      {0.1, 1.0, 298.0, 233015415.2555863},
-      {0.05, 1e3, 298.0, 240827002.74987197},
-      {0.2, 1e4, 600.0, 244993615.92430338},
+      {0.0, 1.0, 298.0, 90000000.0},           {0.1, 1.0, 298.0, 233015415.2555863},
+      {0.05, 1e3, 298.0, 240827002.74987197},  {0.2, 1e4, 600.0, 244993615.92430338},
       {0.5, 50.0, 1000.0, 128846355.36970545},
   };
   for (const Case &c : cases) {
@@ -156,7 +158,7 @@ TEST(Hardening, JohnsonCookMatchesHandComputedValues)
     // and against the formula written out here
     const double Ts = (c.T - h.T_ref) / (h.T_melt - h.T_ref);
     const double formula = (90e6 + 292e6 * std::pow(c.a, 0.31)) *
-        (1.0 + 0.025 * std::log(c.rate / 1.0)) * (1.0 - std::pow(Ts, 1.09));
+                           (1.0 + 0.025 * std::log(c.rate / 1.0)) * (1.0 - std::pow(Ts, 1.09));
     EXPECT_NEAR(f.sy, formula, 1e-13 * formula);
   }
   report("JC sigma_y(a=0.2, rate=1e4, T=600)", jc(h, 0.2, 1e4, 600.0).sy);

@@ -161,29 +161,46 @@ void MPSStyleTest::load_plugin() { command("plugin load " MPS_PLUGIN_PATH); }
 
 std::string MPSStyleTest::copper() { return MPS_POTENTIALS_DIR "/copper.mps Cu_OFHC"; }
 
-void MPSStyleTest::make_block(int dim, const std::string &lattice, const std::string &extent,
-                              const std::string &boundary)
+// The block is read from a data file with IDs in lattice order (x fastest), so that the IDs,
+// and with them the order of every family sum, do not depend on the domain decomposition.
+// (create_atoms numbers atoms by rank, and reset_atoms id sort yes is not decomposition
+// independent either: ResetAtomsID::sort() widens the bounding box of a rank whose atoms lie in
+// one plane by 0.5 length units before reducing it, which changes the bins.)
+void MPSStyleTest::make_block(int dim, int nx, int ny, int nz, const std::string &boundary)
 {
+  const int mx = nx + 1, my = ny + 1, mz = dim == 2 ? 1 : nz + 1;
+  std::string text = "LAMMPS data file: block of the mps style tests\n\n";
+  text += std::to_string(mx * my * mz) + " atoms\n" + std::to_string(ntypes) + " atom types\n\n";
+  text += "0 " + num(nx * L0) + " xlo xhi\n0 " + num(ny * L0) + " ylo yhi\n";
+  text += dim == 2 ? num(-0.5 * L0) + " " + num(0.5 * L0) + " zlo zhi\n"
+                   : "0 " + num(nz * L0) + " zlo zhi\n";
+  text += "\nMasses\n\n";
+  for (int t = 1; t <= ntypes; t++)
+    text += std::to_string(t) + " " + num(RHO_CU * std::pow(L0, dim)) + "\n";
+  text += "\nAtoms # atomic\n\n";
+  int id = 0;
+  for (int k = 0; k < mz; k++)
+    for (int j = 0; j < my; j++)
+      for (int i = 0; i < mx; i++)
+        text += std::to_string(++id) + " 1 " + num(i * L0) + " " + num(j * L0) + " " +
+            num(k * L0) + "\n";
+  const std::string data = temp_path("block.data");
+  write_text_file(data, text);
   commands({"units " + units, "dimension " + std::to_string(dim), "boundary " + boundary,
             "atom_style atomic"});
   if (atom_map) command("atom_modify map array");
-  commands({"lattice " + lattice + " " + num(L0), "region box block " + extent,
-            "create_box " + std::to_string(ntypes) + " box", "create_atoms 1 box",
-            "mass * " + num(RHO_CU * std::pow(L0, dim))});
-  if (atom_map) command("reset_atoms id sort yes");
+  command("read_data " + data);
+  remove_file(data);
 }
 
 void MPSStyleTest::make_2d_block(int nx, int ny, const std::string &boundary)
 {
-  make_block(2, "sq", "0 " + std::to_string(nx) + " 0 " + std::to_string(ny) + " -0.5 0.5",
-             boundary);
+  make_block(2, nx, ny, 0, boundary);
 }
 
 void MPSStyleTest::make_3d_block(int nx, int ny, int nz, const std::string &boundary)
 {
-  make_block(3, "sc",
-             "0 " + std::to_string(nx) + " 0 " + std::to_string(ny) + " 0 " + std::to_string(nz),
-             boundary);
+  make_block(3, nx, ny, nz, boundary);
 }
 
 void MPSStyleTest::set_pair(const std::string &args)

@@ -61,20 +61,19 @@ class MPSStyleTest : public ::testing::Test {
   void load_plugin();
   static std::string copper(); // "<potentials>/copper.mps Cu_OFHC"
 
-  // nx x ny square lattice (2D) or nx x ny x nz cubic lattice (3D) of copper particles with
-  // spacing L0, units si, atom map, spatially sorted IDs; no pair style yet.
+  // (nx+1) x (ny+1) square lattice (2D) or (nx+1) x (ny+1) x (nz+1) cubic lattice (3D) of
+  // copper particles with spacing L0 at (i, j, k) L0, IDs in lattice order; no pair style yet.
   void make_2d_block(int nx, int ny, const std::string &boundary = "s s p");
   void make_3d_block(int nx, int ny, int nz, const std::string &boundary = "s s s");
   // options of the blocks made after they are set
   std::string units = "si";
-  bool atom_map = true; // atom_modify map array, and reset_atoms id sort yes (which needs it)
+  bool atom_map = true; // atom_modify map array
   int ntypes = 1;       // all atoms have type 1, every type has the mass of a copper particle
 
   // pair_style mps/elastoplastic <args> and pair_coeff * * with copper
   void set_pair(const std::string &args);
 
-  void make_block(int dim, const std::string &lattice, const std::string &extent,
-                  const std::string &boundary);
+  void make_block(int dim, int nx, int ny, int nz, const std::string &boundary);
 
   int dimension() const;
   LAMMPS_NS::bigint natoms() const;

@@ -209,23 +209,14 @@ TEST_F(MPSDeckErrors, TwoBodiesNeedContact)
                       command("run 0"));
 }
 
-// fix mps/plastic was a stub that refused every deck ("not implemented yet"). It is being
-// implemented (J2, tensor formulation, plane strain and 3D only), so accept the stub's message or
-// the implementation's, but never a deck it cannot handle: an error at the fix command or at
-// the latest when the run starts.
-TEST_F(MPSDeckErrors, FixPlasticRefusesUnsupportedDecks)
+// fix mps/plastic was a stub that refused every deck ("not implemented yet") and is being
+// implemented; both must refuse a deck without the pair style whose state it keeps, at the fix
+// command or at the latest when the run starts.
+TEST_F(MPSDeckErrors, FixPlasticNeedsThePairStyle)
 {
   make_2d_block(6, 6);
-  set_pair("pairwise plane_strain");
-  EXPECT_LAMMPS_ERROR("fix mps/plastic is not implemented yet|fix mps/plastic needs the tensor "
-                      "formulation",
-                      commands({"fix plastic all mps/plastic", "run 0"}));
-
-  open();
-  load_plugin();
-  make_2d_block(6, 6);
-  set_pair("tensor plane_stress");
-  EXPECT_LAMMPS_ERROR("fix mps/plastic is not implemented yet|fix mps/plastic: .*not plane_stress",
+  EXPECT_LAMMPS_ERROR("fix mps/plastic is not implemented yet|fix mps/plastic requires "
+                      "pair_style mps/elastoplastic",
                       commands({"fix plastic all mps/plastic", "run 0"}));
 }
 

@@ -40,7 +40,7 @@ class MPSPhysics : public MPSStyleTest, public ::testing::WithParamInterface<Cas
   bool tensor() const { return std::string(GetParam().form) == "tensor"; }
 
   // The small block of the case: 12 x 8 (2D) or 6 x 6 x 6 (3D).
-  void make_block()
+  void make_case_block()
   {
     if (GetParam().dim == 2)
       make_2d_block(12, 8);
@@ -109,7 +109,7 @@ INSTANTIATE_TEST_SUITE_P(Cases, MPSPlanarPhysics, ::testing::ValuesIn(planar_cas
 // (a) The reference configuration is stress free.
 TEST_P(MPSPhysics, ReferenceConfigurationIsForceFree)
 {
-  make_block();
+  make_case_block();
   set_case_pair();
   command("run 0");
   const auto f = forces();
@@ -185,7 +185,7 @@ TEST_P(MPSPhysics, AffineDeformation)
 // (b) A rigid rotation by 90 degrees about z: no strain, no force.
 TEST_P(MPSPhysics, RigidRotationIsStressFree)
 {
-  make_block();
+  make_case_block();
   set_case_pair();
   if (tensor()) command("compute strain all mps/strain stress");
   command("run 0");
@@ -217,7 +217,7 @@ TEST_P(MPSPhysics, NewtonPairOnOffIdentical)
     open();
     load_plugin();
     command(pass == 0 ? "newton on" : "newton off");
-    make_block();
+    make_case_block();
     set_case_pair();
     commands({"velocity all create 2e19 4928459 loop geom", "fix nve all nve",
               "timestep 2e-8", "run 50"});
@@ -236,18 +236,22 @@ TEST_P(MPSPhysics, DecompositionIndependent)
 {
   const int dim = GetParam().dim;
   const std::string P = std::to_string(nprocs());
-  const std::vector<std::string> grids = {dim == 2 ? P + " 1 1" : P + " 1 1",
-                                          dim == 2 ? "1 " + P + " 1" : "1 1 " + P};
+  const std::vector<std::string> grids = {P + " 1 1", dim == 2 ? "1 " + P + " 1" : "1 1 " + P};
   std::vector<Vec3> x[2];
   for (int pass = 0; pass < 2; pass++) {
     open();
     load_plugin();
     command("processors " + grids[pass]);
-    make_block();
+    make_case_block();
     set_case_pair();
-    commands({"velocity all create 2e19 8675309 loop geom", "fix nve all nve",
-              "timestep 2e-8", "neighbor 1e-4 bin", "neigh_modify every 5 delay 0 check no",
-              "run 60"});
+    // velocity create rescales to the temperature, a sum over ranks whose rounding depends on
+    // the decomposition: set a pseudo-random field that is a function of the position instead
+    commands({"variable vx atom 0.1*sin(12345.7*x+23456.1*y+34567.3*z)",
+              "variable vy atom 0.1*sin(23456.9*x+34567.3*y+12345.1*z)",
+              "variable vz atom 0.1*sin(34567.1*x+12345.3*y+23456.7*z)",
+              dim == 2 ? "velocity all set v_vx v_vy NULL" : "velocity all set v_vx v_vy v_vz",
+              "fix nve all nve", "timestep 2e-8",
+              "neighbor 1e-4 bin", "neigh_modify every 5 delay 0 check no", "run 60"});
     x[pass] = positions();
   }
   EXPECT_EQ(max_abs_difference(x[0], x[1]), 0.0);

@@ -171,24 +171,6 @@ TEST_P(MPSLog, WarnsWhenTheTimeStepExceedsTheEstimate)
                                   "estimate [0-9.e-]+"));
 }
 
-// Reissuing pair_style with the same style only calls settings() again: keywords not given must
-// take their defaults again, not keep the values of the previous pair_style command.
-TEST_P(MPSLog, ReissuedPairStyleResetsTheDefaults)
-{
-  const double re_default =
-      law_value(log_of({"pair_style mps/elastoplastic " + style(), "pair_coeff * * " + copper(),
-                        "run 0"}),
-                "re");
-  ASSERT_GT(re_default, L0);
-  const double re_other = re_default + 0.5 * L0;
-  const std::string text = log_of({"pair_style mps/elastoplastic " + style() + " re/length " +
-                                       num(re_other),
-                                   "pair_style mps/elastoplastic " + style(),
-                                   "pair_coeff * * " + copper(), "run 0"});
-  EXPECT_NEAR(law_value(text, "re"), re_default, 1e-5 * L0)
-      << "re of the first pair_style command kept";
-}
-
 /* ---------------------------------------------------------------------- */
 
 namespace {
@@ -224,4 +206,36 @@ TEST_F(MPSRedefinition, SwitchingTheFormulation)
     EXPECT_LE(max_abs_difference(expect, got), 1e-12 * max_norm(expect))
         << from << " -> " << to;
   }
+}
+
+// Reissuing pair_style with the same style only calls settings() again: keywords not given must
+// take their defaults again, not keep the values of the previous pair_style command.
+TEST_F(MPSRedefinition, ReissuedPairStyleResetsTheDefaults)
+{
+  const std::string logfile = temp_path("reissue.log");
+  auto log_of = [&](const std::vector<std::string> &lines) {
+    open(logfile);
+    load_plugin();
+    make_2d_block(12, 8);
+    commands(lines);
+    close();
+    return read_text_file(logfile);
+  };
+  const std::string style = "pair_style mps/elastoplastic tensor plane_strain";
+  const std::string coeff = "pair_coeff * * " + copper();
+  const std::string plain = log_of({style, coeff, "run 0"});
+  const double re_default = law_value(plain, "re");
+  ASSERT_GT(re_default, L0);
+  const std::string text = log_of({style + " re/length " + num(re_default + 0.5 * L0) +
+                                       " weight cubic hourglass 0.1 break 2.0",
+                                   style, coeff, "run 0"});
+  remove_file(logfile);
+  EXPECT_NEAR(law_value(text, "re"), re_default, 1e-5 * L0)
+      << "re of the first pair_style command kept";
+  // the header line: formulation, kinematics, weight, hourglass, break
+  auto header = [](const std::string &t) {
+    std::smatch m;
+    return std::regex_search(t, m, std::regex("pair mps/elastoplastic: [^\\n]*")) ? m.str() : "";
+  };
+  EXPECT_EQ(header(text), header(plain));
 }
