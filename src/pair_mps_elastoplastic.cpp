@@ -834,7 +834,8 @@ void PairMPSElastoplastic::compute_pairwise()
   // coef columns: [0] c_vol [1] c_dev, and with plasticity [2] theta [3] delta
   const int npv = PLASTIC ? fixref->npairvalues : 0;
 
-  auto pair_strain = [&](int i, int j, double &r0, double &w, double *dx) {
+  // pair strain eps_ij = r / r0 - 1 with r0 = |X_ij|, r = |x_ij|, and the weight
+  auto pair_strain = [&](int i, int j, double &r0, double &r, double &w, double *dx) {
     double X[D];
     reference_vector<D, PERIODIC>(i, j, X);
     double r02 = 0.0, r2 = 0.0;
@@ -844,16 +845,17 @@ void PairMPSElastoplastic::compute_pairwise()
       r2 += dx[a] * dx[a];
     }
     r0 = std::sqrt(r02);
+    r = std::sqrt(r2);
     w = mps::weight(weight_kind, r0, re_pair[type[i]][type[j]]);
-    return std::sqrt(r2) / r0 - 1.0;
+    return r / r0 - 1.0;
   };
 
   // pass 1: volumetric strain (and, with plasticity, the particle's radial-return fraction)
   for (int i = 0; i < nlocal; i++) {
     double sum_we = 0.0;
     for (int c = cache_offset[i]; c < cache_offset[i + 1]; c++) {
-      double r0, w, dx[D];
-      const double eps = pair_strain(i, cache_j[c], r0, w, dx);
+      double r0, r, w, dx[D];
+      const double eps = pair_strain(i, cache_j[c], r0, r, w, dx);
       sum_we += w * eps;
     }
     theta[i] = D * sum_we / n0[i];
@@ -862,8 +864,8 @@ void PairMPSElastoplastic::compute_pairwise()
       const double *pv = fixref->pairvalues[i];
       double sum_wee = 0.0;
       for (int c = cache_offset[i]; c < cache_offset[i + 1]; c++) {
-        double r0, w, dx[D];
-        const double eps = pair_strain(i, cache_j[c], r0, w, dx);
+        double r0, r, w, dx[D];
+        const double eps = pair_strain(i, cache_j[c], r0, r, w, dx);
         const double ee = eps - theta[i] / D - pv[(c - cache_offset[i]) * npv];
         sum_wee += w * ee * ee;
       }
@@ -902,8 +904,8 @@ void PairMPSElastoplastic::compute_pairwise()
       double sum_wee = 0.0, sum_we2 = 0.0;
       for (int c = cache_offset[i]; c < cache_offset[i + 1]; c++) {
         const int j = cache_j[c];
-        double r0, w, dx[D];
-        const double eps = pair_strain(i, j, r0, w, dx);
+        double r0, r, w, dx[D];
+        const double eps = pair_strain(i, j, r0, r, w, dx);
         double *p = pv + (c - cache_offset[i]) * npv;
         const double pn = p[0] + 0.5 * (dl_i * (eps - th_i / D - p[0]) +
                                         coef[j][3] * (eps - coef[j][2] / D - p[0]));
@@ -928,8 +930,8 @@ void PairMPSElastoplastic::compute_pairwise()
       const auto &law = laws[type_material[type[i]]];
       double sum_we2 = 0.0;
       for (int c = cache_offset[i]; c < cache_offset[i + 1]; c++) {
-        double r0, w, dx[D];
-        const double eps = pair_strain(i, cache_j[c], r0, w, dx);
+        double r0, r, w, dx[D];
+        const double eps = pair_strain(i, cache_j[c], r0, r, w, dx);
         sum_we2 += w * eps * eps;
       }
       const double e = mps::pairwise_energy(theta[i], n0[i], volume[i], law.bulk_pairwise,
@@ -949,12 +951,12 @@ void PairMPSElastoplastic::compute_pairwise()
     double fi[D] = {};
     for (int c = cache_offset[i]; c < cache_offset[i + 1]; c++) {
       const int j = cache_j[c];
-      double r0, w, dx[D];
-      const double eps = pair_strain(i, j, r0, w, dx);
+      double r0, r, w, dx[D];
+      const double eps = pair_strain(i, j, r0, r, w, dx);
       const double pe = PLASTIC ? pv[(c - cache_offset[i]) * npv + 1] : 0.0;
       const mps::PairwiseParticle pj{0.0, coef[j][0], coef[j][1]};
       const double t = mps::pairwise_pair_tension(pi, pj, w, eps - pe);
-      const double s = t / (r0 * (eps + 1.0) * r0);
+      const double s = t / (r0 * r);
       double fij[D];
       for (int a = 0; a < D; a++) {
         fij[a] = s * dx[a];
