@@ -5,7 +5,8 @@ include(MPSDeckTest)
 # continued from a restart file, each compared with the reference dump made on 1 rank:
 #   lmp -in in.elastic -var src .. -var plugin mpsplugin.so -var dim D -var form F \
 #       -var out elastic.D.F.dump          (run inside reference/)
-# Tolerance: positions rtol 1e-9 (the issue's bound); velocities and forces 1e-8 of their scale
+# Tolerance: positions rtol 1e-9 (the issue's bound) with atol 1e-13 m = 1e-10 l0 for coordinates
+# near zero; velocities and forces 1e-8 of their scale
 # (~1 m/s, ~1e4 N) as an absolute bound, since a relative bound is meaningless for values that
 # pass through zero. Rank counts and newton settings in fact agree bitwise, because all family
 # sums run in atom-ID order; the tolerance admits round-off changes of the code itself (a
@@ -13,7 +14,7 @@ include(MPSDeckTest)
 foreach(dim 2 3)
   foreach(form tensor pairwise)
     set(ref reference/elastic.${dim}.${form}.dump)
-    set(tol "--rtol 1e-9 --col vx:0:1e-8 --col vy:0:1e-8 --col vz:0:1e-8 --col fx:0:1e-4 --col fy:0:1e-4 --col fz:0:1e-4")
+    set(tol "--rtol 1e-9 --atol 1e-13 --col vx:0:1e-8 --col vy:0:1e-8 --col vz:0:1e-8 --col fx:0:1e-4 --col fy:0:1e-4 --col fz:0:1e-4")
     set(cmp "mps.dump:${ref}:${tol}")
     set(vars "dim=${dim};form=${form}")
     mps_add_deck_test(NAME decks.elastic${dim}d.${form}.np1 DECK in.elastic NP 1
