@@ -13,4 +13,16 @@ material Cu_OFHC
   tensile_strength      220e6    # [1] UTS
   taylor_quinney        0.9      # common choice for metals (Taylor & Quinney 1934)
   johnson_cook          90e6 292e6 0.31 0.025 1.09 1.0   # [2] A B n C m rate0
+  # The multilinear curve (the paper's model) tabulated from [2] at the reference rate and
+  # temperature, sigma = A + B eps_p^n at eps_p = 0, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2, as
+  # total strain eps_p + sigma/E: derived, not a measured curve.
+  curve 0.000725806 90e6
+  curve 0.0112907   160.046e6
+  curve 0.0214261   176.836e6
+  curve 0.0516561   205.362e6
+  curve 0.101879    233.015e6
+  curve 0.202156    267.297e6
+  curve 0.502625    325.539e6
+  curve 1.00308     382.0e6
+  curve 2.00365     451.995e6
 end

@@ -24,8 +24,10 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using mps::Mat;
@@ -35,7 +37,9 @@ static constexpr char FIX_ID[] = "MPS_REFERENCE";
 PairMPSElastoplastic::PairMPSElastoplastic(LAMMPS *lmp) :
     Pair(lmp), form(Formulation::tensor), kin(mps::Kinematics::three_d),
     weight_kind(mps::WeightKind::standard), re_factor(1.5), re_length(0.0), alpha_hourglass(0.5),
-    break_factor(1.5), have_contact(false), type_material(nullptr), type_body(nullptr),
+    break_factor(1.5), have_contact(false), contact_settings(nullptr), contact(nullptr),
+    contact_needs_velocity(false), contact_adhesion(false), contact_offset(nullptr),
+    contact_j(nullptr), contact_capacity(0), type_material(nullptr), type_body(nullptr),
     type_spacing(nullptr), re_pair(nullptr), fixref(nullptr), plastic(nullptr), list_family(nullptr),
     nmax_cache(0), cache_offset(nullptr), cache_j(nullptr), cache_capacity(0), cache_stamp(-1),
     nmax_atom(0), volume(nullptr), n0(nullptr), shape_inv(nullptr), hg_stiffness(nullptr),
@@ -59,7 +63,13 @@ PairMPSElastoplastic::~PairMPSElastoplastic()
     memory->destroy(type_body);
     memory->destroy(type_spacing);
     memory->destroy(re_pair);
+    delete[] contact_settings[0];
+    delete[] contact_settings;
+    delete[] contact[0];
+    delete[] contact;
   }
+  memory->destroy(contact_offset);
+  memory->destroy(contact_j);
   memory->destroy(cache_offset);
   memory->destroy(cache_j);
   memory->destroy(volume);
@@ -150,6 +160,14 @@ void PairMPSElastoplastic::coeff(int narg, char **arg)
     memory->create(type_body, n + 1, "pair:type_body");
     memory->create(type_spacing, n + 1, "pair:type_spacing");
     memory->create(re_pair, n + 1, n + 1, "pair:re_pair");
+    contact_settings = new ContactSettings *[n + 1];
+    contact_settings[0] = new ContactSettings[(n + 1) * (n + 1)];
+    contact = new mps::ContactLaw *[n + 1];
+    contact[0] = new mps::ContactLaw[(n + 1) * (n + 1)];
+    for (int i = 1; i <= n; i++) {
+      contact_settings[i] = contact_settings[0] + i * (n + 1);
+      contact[i] = contact[0] + i * (n + 1);
+    }
     for (int i = 0; i <= n; i++) {
       type_material[i] = -1;
       type_body[i] = 0;
@@ -162,9 +180,10 @@ void PairMPSElastoplastic::coeff(int narg, char **arg)
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
 
-  if (strcmp(arg[2], "contact") == 0)
-    error->all(FLERR, "pair_coeff {} {} contact: contact between bodies is not implemented yet",
-               arg[0], arg[1]);
+  if (strcmp(arg[2], "contact") == 0) {
+    parse_contact(ilo, ihi, jlo, jhi, narg - 3, arg + 3);
+    return;
+  }
 
   // pair_coeff I I file material [body N]: type I is made of that material and part of body N
   if (ilo != jlo || ihi != jhi)
@@ -193,6 +212,52 @@ void PairMPSElastoplastic::coeff(int narg, char **arg)
     type_body[i] = body;
     setflag[i][i] = 1;
   }
+}
+
+// pair_coeff I J contact [range f] [stiffness c] [damping zeta] [friction mu] [slip v]
+//                        [adhesion strength strain] [bond_range f]
+void PairMPSElastoplastic::parse_contact(int ilo, int ihi, int jlo, int jhi, int narg, char **arg)
+{
+  ContactSettings c;
+  c.set = true;
+  for (int iarg = 0; iarg < narg; iarg++) {
+    const std::string key = arg[iarg];
+    auto value = [&](const char *what) {
+      if (iarg + 1 >= narg) error->all(FLERR, "pair_coeff contact keyword '{}' needs {}", key, what);
+      return utils::numeric(FLERR, arg[++iarg], false, lmp);
+    };
+    if (key == "range") {
+      c.range = value("a value");
+      if (c.range <= 0.0) error->all(FLERR, "pair_coeff contact range must be > 0");
+    } else if (key == "stiffness") {
+      c.stiffness = value("a value");
+      if (c.stiffness <= 0.0) error->all(FLERR, "pair_coeff contact stiffness must be > 0");
+    } else if (key == "damping") {
+      c.zeta = value("a value");
+      if (c.zeta < 0.0) error->all(FLERR, "pair_coeff contact damping must be >= 0");
+    } else if (key == "friction") {
+      c.friction = value("a value");
+      if (c.friction < 0.0) error->all(FLERR, "pair_coeff contact friction must be >= 0");
+    } else if (key == "slip") {
+      c.slip = value("a value");
+      if (c.slip <= 0.0) error->all(FLERR, "pair_coeff contact slip must be > 0");
+    } else if (key == "adhesion") {
+      c.strength = value("a strength and a strain");
+      c.strain = value("a strength and a strain");
+      if (c.strength < 0.0 || c.strain < 0.0)
+        error->all(FLERR, "pair_coeff contact adhesion strength and strain must be >= 0");
+    } else if (key == "bond_range") {
+      c.bond_range = value("a value");
+      if (c.bond_range <= 0.0) error->all(FLERR, "pair_coeff contact bond_range must be > 0");
+    } else {
+      error->all(FLERR, "Unknown pair_coeff contact keyword '{}'", key);
+    }
+  }
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      contact_settings[i][j] = contact_settings[j][i] = c;
+      setflag[i][j] = 1;
+    }
 }
 
 // Read a material file on rank 0 (LAMMPS potential search path), parse it on every rank so
@@ -275,6 +340,10 @@ void PairMPSElastoplastic::init_style()
     laws.push_back(law);
   }
 
+  auto plastic_fixes = modify->get_fix_by_style("^mps/plastic$");
+  plastic = plastic_fixes.empty() ? nullptr : dynamic_cast<FixMPSPlastic *>(plastic_fixes[0]);
+  if (plastic) select_hardening();
+
   // particle spacing per type from the particle volume m / rho
   std::vector<double> vmax(ntypes + 1, 0.0), all(ntypes + 1, 0.0);
   for (int i = 0; i < atom->nlocal; i++) {
@@ -297,13 +366,26 @@ void PairMPSElastoplastic::init_style()
   const double ghost_range = break_factor * remax + neighbor->skin;
   if (comm->cutghostuser < ghost_range) comm->cutghostuser = ghost_range;
 
-  have_contact = false;
+  have_contact = contact_needs_velocity = contact_adhesion = false;
   for (int i = 1; i <= ntypes; i++)
-    for (int j = i + 1; j <= ntypes; j++)
-      if (type_body[i] != type_body[j]) have_contact = true;
-  if (have_contact)
-    error->all(FLERR, "Pair style mps/elastoplastic: types of different bodies need contact, which "
-                      "is not implemented yet");
+    for (int j = i + 1; j <= ntypes; j++) {
+      if (type_body[i] == type_body[j]) continue;
+      const auto &c = contact_settings[i][j];
+      if (!c.set)
+        error->all(FLERR, "Types {} and {} belong to different bodies ({} and {}) and need "
+                          "'pair_coeff {} {} contact ...'",
+                   i, j, type_body[i], type_body[j], i, j);
+      have_contact = true;
+      if (c.zeta > 0.0 || c.friction > 0.0) contact_needs_velocity = true;
+      if (c.strength > 0.0) contact_adhesion = true;
+    }
+  if (contact_needs_velocity && !comm->ghost_velocity)
+    error->all(FLERR, "pair mps/elastoplastic contact damping or friction needs ghost velocities: "
+                      "use 'comm_modify vel yes'");
+  if (contact_adhesion && !plastic)
+    error->all(FLERR, "pair mps/elastoplastic contact adhesion needs fix mps/plastic (the bonding "
+                      "criterion is the interface plastic strain)");
+  if (have_contact) neighbor->add_request(this, NeighConst::REQ_FULL);
 
   auto *req = neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
   req->set_cutoff(remax);
@@ -315,9 +397,6 @@ void PairMPSElastoplastic::init_style()
         modify->add_fix(fmt::format("{} all {}", FIX_ID, FIX_ID)));
   cache_stamp = -1;
 
-  auto plastic_fixes = modify->get_fix_by_style("^mps/plastic$");
-  plastic = plastic_fixes.empty() ? nullptr : dynamic_cast<FixMPSPlastic *>(plastic_fixes[0]);
-  if (plastic) select_hardening();
 
   if (plastic && form == Formulation::pairwise) fixref->set_pair_values(2);
   ncoef = form == Formulation::tensor ? dim * dim + 1 : (plastic ? 4 : 2);
@@ -394,12 +473,43 @@ double PairMPSElastoplastic::init_one(int i, int j)
   if (setflag[i][i] == 0 || setflag[j][j] == 0)
     error->all(FLERR, "All pair coeffs are not set: type {} or {} has no material", i, j);
   // Same-body pairs interact through families, not the perpetual neighbour list.
-  return 0.0;
+  if (type_body[i] == type_body[j]) return 0.0;
+
+  const auto &cs = contact_settings[i][j];
+  const auto &mi = materials[type_material[i]], &mj = materials[type_material[j]];
+  const int dim = domain->dimension;
+  const double l0 = 0.5 * (type_spacing[i] + type_spacing[j]);
+  const double Estar = 2.0 * mi.youngs * mj.youngs / (mi.youngs + mj.youngs);
+  mps::ContactLaw c;
+  c.distance = cs.range * l0;
+  c.stiffness = cs.stiffness * Estar * std::pow(l0, dim - 2);
+  const double m_i = mi.density * std::pow(type_spacing[i], dim);
+  const double m_j = mj.density * std::pow(type_spacing[j], dim);
+  c.damping = 2.0 * cs.zeta * std::sqrt(m_i * m_j / (m_i + m_j) * c.stiffness);
+  c.friction = cs.friction;
+  c.slip_speed = cs.slip;
+  c.bond_force = cs.strength * std::pow(l0, dim - 1);
+  c.bond_range = cs.bond_range * l0;
+  c.bond_strain = cs.strain;
+  contact[i][j] = contact[j][i] = c;
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "pair mps/elastoplastic contact {} {}: distance {:.6g} stiffness {:.6g} damping "
+                   "{:.6g} friction {:.6g} (slip {:.6g}) adhesion {}\n",
+                   i, j, c.distance, c.stiffness, c.damping, c.friction, c.slip_speed,
+                   c.bond_force > 0.0
+                       ? fmt::format("strength {:.6g} Pa at plastic strain {:.6g}, range {:.6g}",
+                                     cs.strength, c.bond_strain, c.bond_range)
+                       : std::string("off"));
+  return c.distance + (c.bond_force > 0.0 ? c.bond_range : 0.0);
 }
 
 void PairMPSElastoplastic::init_list(int id, NeighList *ptr)
 {
-  if (id == 1) list_family = ptr;
+  if (id == 1)
+    list_family = ptr;
+  else
+    list = ptr;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -423,7 +533,8 @@ void PairMPSElastoplastic::grow_atom_arrays()
   memory->create(defgrad, nmax_atom, 9, "pair:defgrad");
   memory->create(kirchhoff, nmax_atom, 9, "pair:kirchhoff");
   memory->create(theta, nmax_atom, "pair:theta");
-  memory->create(coef, nmax_atom, ncoef, "pair:coef");
+  // one more column for the plastic strain of ghosts when contact adhesion needs it
+  memory->create(coef, nmax_atom, ncoef + 1, "pair:coef");
   cache_stamp = -1;
 }
 
@@ -573,7 +684,10 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
     build_families();
     cache_stamp = -1;
   }
-  if (needs_refresh()) refresh_cache();
+  if (needs_refresh()) {
+    refresh_cache();
+    if (have_contact) refresh_contacts();
+  }
 
   const bool periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
   const bool ev = eflag_either != 0;
@@ -625,6 +739,100 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
     }
   }
 #undef MPS_DISPATCH
+
+  if (have_contact) {
+    if (contact_adhesion) {
+      for (int i = 0; i < atom->nlocal; i++) coef[i][ncoef] = plastic->trial[i][6];
+      comm_first = ncoef;
+      comm_count = 1;
+      comm->forward_comm(this);
+      comm_count = form == Formulation::tensor ? ncoef : 2;
+      comm_first = 0;
+    }
+    if (dim == 2) {
+      if (ev) {
+        if (vir) compute_contact<2, true, true>(); else compute_contact<2, true, false>();
+      } else {
+        if (vir) compute_contact<2, false, true>(); else compute_contact<2, false, false>();
+      }
+    } else {
+      if (ev) {
+        if (vir) compute_contact<3, true, true>(); else compute_contact<3, true, false>();
+      } else {
+        if (vir) compute_contact<3, false, true>(); else compute_contact<3, false, false>();
+      }
+    }
+  }
+}
+
+// Contact partners of every owned atom from the full perpetual list (which holds only pairs of
+// different bodies: same-body type pairs have a zero cutoff), sorted by atom ID so that the
+// force sums do not depend on the domain decomposition.
+void PairMPSElastoplastic::refresh_contacts()
+{
+  const int nlocal = atom->nlocal;
+  const tagint *tag = atom->tag;
+  memory->grow(contact_offset, atom->nmax + 1, "pair:contact_offset");
+  int total = 0;
+  for (int ii = 0; ii < list->inum; ii++) total += list->numneigh[list->ilist[ii]];
+  if (total > contact_capacity) {
+    contact_capacity = total + total / 4 + 16;
+    memory->destroy(contact_j);
+    memory->create(contact_j, contact_capacity, "pair:contact_j");
+  }
+  std::vector<int> first(nlocal, -1), count(nlocal, 0);
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    first[i] = ii;
+    count[i] = list->numneigh[i];
+  }
+  int m = 0;
+  for (int i = 0; i < nlocal; i++) {
+    contact_offset[i] = m;
+    if (first[i] < 0) continue;
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < count[i]; jj++) contact_j[m++] = jlist[jj] & NEIGHMASK;
+    std::sort(contact_j + contact_offset[i], contact_j + m,
+              [&](int a, int b) { return tag[a] < tag[b]; });
+  }
+  contact_offset[nlocal] = m;
+}
+
+template <int D, bool EFLAG, bool VFLAG> void PairMPSElastoplastic::compute_contact()
+{
+  const int nlocal = atom->nlocal;
+  double **x = atom->x, **v = atom->v, **f = atom->f;
+  const int *type = atom->type;
+  for (int i = 0; i < nlocal; i++) {
+    const int itype = type[i];
+    double fi[D] = {};
+    for (int c = contact_offset[i]; c < contact_offset[i + 1]; c++) {
+      const int j = contact_j[c];
+      const mps::ContactLaw &law = contact[itype][type[j]];
+      double dx[D], dv[D], r2 = 0.0;
+      for (int a = 0; a < D; a++) {
+        dx[a] = x[j][a] - x[i][a];
+        dv[a] = v[j][a] - v[i][a];
+        r2 += dx[a] * dx[a];
+      }
+      const double reach = law.distance + (law.bond_force > 0.0 ? law.bond_range : 0.0);
+      if (r2 >= reach * reach) continue;
+      const double r = std::sqrt(r2);
+      if (r == 0.0)
+        error->one(FLERR, "Step {}: atoms {} and {} of different bodies coincide",
+                   update->ntimestep, atom->tag[i], atom->tag[j]);
+      const double amax = contact_adhesion ? MAX(coef[i][ncoef], coef[j][ncoef]) : 0.0;
+      double fij[D], e;
+      mps::contact_force<D>(law, dx, dv, r, amax, fij, e);
+      for (int a = 0; a < D; a++) fi[a] += fij[a];
+      if constexpr (EFLAG) {
+        if (eflag_global) eng_vdwl += 0.5 * e;
+        if (eflag_atom) eatom[i] += 0.5 * e;
+      }
+      if constexpr (VFLAG) tally_half_virial<D>(i, dx, fij);
+    }
+    for (int a = 0; a < D; a++) f[i][a] += fi[a];
+  }
 }
 
 // Each pair is visited from both ends: tally half the pair virial per visit.

@@ -13,6 +13,7 @@ PairStyle(mps/elastoplastic,PairMPSElastoplastic);
 
 #include "pair.h"
 
+#include "kernel/contact.h"
 #include "kernel/elastic.h"
 #include "kernel/hardening.h"
 #include "kernel/material_file.h"
@@ -77,6 +78,23 @@ class PairMPSElastoplastic : public Pair {
   double break_factor; // family bonds longer than break_factor * re are dropped
   bool have_contact;
 
+  // pair_coeff I J contact keywords, resolved into contact[I][J] laws at init_one
+  struct ContactSettings {
+    bool set = false;
+    double range = 1.0;      // contact distance / mean spacing
+    double stiffness = 1.0;  // k_n / (E* l0^(d-2)), E* the harmonic mean of the moduli
+    double zeta = 0.0;       // normal damping ratio
+    double friction = 0.0;
+    double slip = 1.0;       // m/s
+    double strength = 0.0;   // cohesive strength (Pa), 0: no adhesion
+    double strain = 0.5;     // bonding plastic strain
+    double bond_range = 0.5; // cohesive range / mean spacing
+  };
+  ContactSettings **contact_settings;
+  mps::ContactLaw **contact;
+  bool contact_needs_velocity, contact_adhesion;
+  // contact partners of the owned atoms in ID order (deterministic sums), from the full list
+  int *contact_offset, *contact_j, contact_capacity;
   std::vector<mps::Material> materials;
   std::vector<MaterialLaw> laws;
   int *type_material; // index into materials, -1 if unset
@@ -113,6 +131,9 @@ class PairMPSElastoplastic : public Pair {
   void build_families();
   void refresh_cache();
   void read_material_file(const std::string &file);
+  void parse_contact(int ilo, int ihi, int jlo, int jhi, int narg, char **arg);
+  void refresh_contacts();
+  template <int D, bool EFLAG, bool VFLAG> void compute_contact();
   void print_laws();
 
   void select_hardening();

@@ -7,8 +7,8 @@ start=$(date +%s)
 bash "$here/tools/build.sh"
 lmp=$(sed -n 's/^LAMMPS_EXECUTABLE:FILEPATH=//p' "$here/build/CMakeCache.txt")
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-example=${MPS_EXAMPLE:-elastic}
-deck=${MPS_DECK:-in.wave}
+example=${MPS_EXAMPLE:-coldspray}
+deck=${MPS_DECK:-in.coldspray}
 echo "setup: running examples/$example/$deck on 2 ranks"
 cd "$here/examples/$example"
 mpirun --oversubscribe -np 2 "$lmp" -in "$deck" -var plugin "$here/build/mpsplugin.so" \

@@ -54,3 +54,15 @@ mps_add_deck_test(NAME validation.plate.convergence DECK ${elastic}/in.plate_con
 mps_add_deck_test(NAME validation.plate.energy_10_periods DECK ${elastic}/in.plate NP 2
                   VARS "${tool};res=10;periods=10" CHECK_LOG "MPS CHECK PASS plate energy"
                   LABELS validation TIMEOUT 1200)
+
+# Cold-spray impact (examples/coldspray): titanium on titanium rebounds at 100 m/s and adheres
+# at 600 m/s, with the same outcome on 1, 2 and 4 ranks.
+set(coldspray ${PROJECT_SOURCE_DIR}/examples/coldspray)
+foreach(np 1 2 4)
+  mps_add_deck_test(NAME validation.coldspray.ti_ti_100.np${np} DECK ${coldspray}/in.coldspray
+                    NP ${np} VARS "case=ti_ti;v=100;expect=rebounded"
+                    CHECK_LOG "MPS CHECK PASS coldspray rebounded" LABELS validation coldspray)
+  mps_add_deck_test(NAME validation.coldspray.ti_ti_600.np${np} DECK ${coldspray}/in.coldspray
+                    NP ${np} VARS "case=ti_ti;v=600;expect=adhered"
+                    CHECK_LOG "MPS CHECK PASS coldspray adhered" LABELS validation coldspray)
+endforeach()

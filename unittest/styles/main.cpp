@@ -6,6 +6,8 @@
 #include "gtest/gtest.h"
 
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <mpi.h>
 
 namespace {
@@ -13,17 +15,21 @@ namespace {
 class RankFailurePrinter : public ::testing::EmptyTestEventListener {
  public:
   explicit RankFailurePrinter(int rank) : rank(rank) {}
+  // (UnitTest::current_test_info() would deadlock in OnTestPartResult: keep the name here.)
+  void OnTestStart(const ::testing::TestInfo &info) override
+  {
+    test = std::string(info.test_suite_name()) + "." + info.name();
+  }
   void OnTestPartResult(const ::testing::TestPartResult &r) override
   {
     if (!r.failed()) return;
-    const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
-    fprintf(stderr, "[rank %d] %s.%s: %s:%d: %s\n", rank, info ? info->test_suite_name() : "?",
-            info ? info->name() : "?", r.file_name() ? r.file_name() : "?", r.line_number(),
-            r.message());
+    fprintf(stderr, "[rank %d] %s: %s:%d: %s\n", rank, test.c_str(),
+            r.file_name() ? r.file_name() : "?", r.line_number(), r.message());
   }
 
  private:
   int rank;
+  std::string test;
 };
 
 } // namespace
@@ -31,6 +37,8 @@ class RankFailurePrinter : public ::testing::EmptyTestEventListener {
 int main(int argc, char **argv)
 {
   MPI_Init(&argc, &argv);
+  // only the test that asks for it auto-loads plugins
+  unsetenv("LAMMPS_PLUGIN_PATH");
   ::testing::InitGoogleMock(&argc, argv);
 
   int me = 0;

@@ -193,20 +193,7 @@ TEST_F(MPSDeckErrors, PairCoeffRanges)
                       command("pair_coeff 1 1 " + copper() + " part 2"));
   EXPECT_LAMMPS_ERROR("pair_coeff body id must be >= 1, got 0",
                       command("pair_coeff 1 1 " + copper() + " body 0"));
-  EXPECT_LAMMPS_ERROR("contact between bodies is not implemented yet",
-                      command("pair_coeff 1 2 contact"));
   EXPECT_NO_THROW(command("pair_coeff 1*2 1*2 " + copper()));
-}
-
-TEST_F(MPSDeckErrors, TwoBodiesNeedContact)
-{
-  ntypes = 2;
-  make_2d_block(6, 6);
-  command("pair_style mps/elastoplastic tensor plane_strain");
-  command("pair_coeff 1 1 " + copper() + " body 1");
-  command("pair_coeff 2 2 " + copper() + " body 2");
-  EXPECT_LAMMPS_ERROR("types of different bodies need contact, which is not implemented yet",
-                      command("run 0"));
 }
 
 // fix mps/plastic was a stub that refused every deck ("not implemented yet") and is being
