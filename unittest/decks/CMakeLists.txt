@@ -66,3 +66,15 @@ foreach(np 1 2 4)
                     NP ${np} VARS "case=ti_ti;v=600;expect=adhered"
                     CHECK_LOG "MPS CHECK PASS coldspray adhered" LABELS validation coldspray)
 endforeach()
+
+# Stability of free vibration on a jittered lattice for nu = 0, 0.3, 0.49 (in.stability).
+foreach(form tensor pairwise)
+  foreach(mat nu00 nu30 nu49)
+    mps_add_deck_test(NAME stability.jitter2d.${form}.${mat} DECK in.stability NP 1
+                      VARS "form=${form};mat=${mat}" CHECK_LOG "MPS CHECK PASS stability"
+                      LABELS stability)
+  endforeach()
+  mps_add_deck_test(NAME stability.jitter3d.${form}.nu30 DECK in.stability NP 2
+                    VARS "dim=3;form=${form};mat=nu30;steps=5000"
+                    CHECK_LOG "MPS CHECK PASS stability" LABELS stability)
+endforeach()
