@@ -20,8 +20,8 @@ using namespace LAMMPS_NS;
 
 // Column layout. 2D: exx eyy exy evol evm [sxx syy sxy szz]; 3D: exx eyy ezz exy exz eyz evol evm
 // [sxx syy szz sxy sxz syz].
-ComputeMPSStrain::ComputeMPSStrain(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), pair(nullptr), with_stress(false), nmax(0), values(nullptr)
+ComputeMPSStrain::ComputeMPSStrain(LAMMPS *lmp, int narg, char **arg)
+    : Compute(lmp, narg, arg), pair(nullptr), with_stress(false), nmax(0), values(nullptr)
 {
   for (int iarg = 3; iarg < narg; iarg++) {
     if (strcmp(arg[iarg], "stress") == 0)
@@ -34,7 +34,10 @@ ComputeMPSStrain::ComputeMPSStrain(LAMMPS *lmp, int narg, char **arg) :
   size_peratom_cols = (dim == 2 ? 5 : 8) + (with_stress ? (dim == 2 ? 4 : 6) : 0);
 }
 
-ComputeMPSStrain::~ComputeMPSStrain() { memory->destroy(values); }
+ComputeMPSStrain::~ComputeMPSStrain()
+{
+  memory->destroy(values);
+}
 
 void ComputeMPSStrain::init()
 {
@@ -95,7 +98,8 @@ void ComputeMPSStrain::compute_peratom()
       const double *t = pair->kirchhoff_stress(i);
       const double J = dim == 2 ? F[0] * F[4] - F[1] * F[3]
                                 : F[0] * (F[4] * F[8] - F[5] * F[7]) -
-              F[1] * (F[3] * F[8] - F[5] * F[6]) + F[2] * (F[3] * F[7] - F[4] * F[6]);
+                                      F[1] * (F[3] * F[8] - F[5] * F[6]) +
+                                      F[2] * (F[3] * F[7] - F[4] * F[6]);
       const double r = 1.0 / J;
       if (dim == 2) {
         v[c++] = t[0] * r;
@@ -114,4 +118,7 @@ void ComputeMPSStrain::compute_peratom()
   }
 }
 
-double ComputeMPSStrain::memory_usage() { return (double) nmax * size_peratom_cols * sizeof(double); }
+double ComputeMPSStrain::memory_usage()
+{
+  return (double)nmax * size_peratom_cols * sizeof(double);
+}

@@ -32,7 +32,7 @@ class ComputeMPSStrain : public Compute {
   double **values;
 };
 
-}    // namespace LAMMPS_NS
+} // namespace LAMMPS_NS
 
 #endif
 #endif

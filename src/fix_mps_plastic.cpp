@@ -18,12 +18,13 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-FixMPSPlastic::FixMPSPlastic(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), state(nullptr), trial(nullptr), output(nullptr), initial_temperature(0.0),
-    hardening(Hardening::automatic), pairwise(false), fixref(nullptr)
+FixMPSPlastic::FixMPSPlastic(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg), state(nullptr), trial(nullptr), output(nullptr),
+      initial_temperature(0.0), hardening(Hardening::automatic), pairwise(false), fixref(nullptr)
 {
   for (int iarg = 3; iarg < narg; iarg += 2) {
-    if (iarg + 1 >= narg) error->all(FLERR, "fix mps/plastic keyword '{}' needs a value", arg[iarg]);
+    if (iarg + 1 >= narg)
+      error->all(FLERR, "fix mps/plastic keyword '{}' needs a value", arg[iarg]);
     if (strcmp(arg[iarg], "temperature") == 0) {
       initial_temperature = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (initial_temperature <= 0.0)
@@ -66,9 +67,15 @@ FixMPSPlastic::~FixMPSPlastic()
   memory->destroy(output);
 }
 
-int FixMPSPlastic::setmask() { return END_OF_STEP; }
+int FixMPSPlastic::setmask()
+{
+  return END_OF_STEP;
+}
 
-void FixMPSPlastic::setup(int) { fill_output(); }
+void FixMPSPlastic::setup(int)
+{
+  fill_output();
+}
 
 void FixMPSPlastic::fill_output()
 {
@@ -102,7 +109,10 @@ void FixMPSPlastic::init_state(int i)
   memcpy(trial[i], s, NVALUES * sizeof(double));
 }
 
-void FixMPSPlastic::set_arrays(int i) { init_state(i); }
+void FixMPSPlastic::set_arrays(int i)
+{
+  init_state(i);
+}
 
 void FixMPSPlastic::end_of_step()
 {

@@ -19,10 +19,10 @@ namespace LAMMPS_NS {
 // (6 components, tensor formulation), the equivalent plastic strain and the temperature, plus
 // the plastic work for the energy balance; per bond (pairwise formulation): the plastic
 // extension, kept with the family in FixMPSReference. Per-atom output: [1] equivalent plastic
-// strain, [2] temperature; global scalar: plastic work (dissipated energy). pair_style mps/elastoplastic computes the
-// step's update into the trial arrays; this fix commits it at the end of every step, so a
-// force evaluation repeated at the same positions (run setup, rerun) changes nothing. The
-// committed state moves with its atoms and is written to restart files.
+// strain, [2] temperature; global scalar: plastic work (dissipated energy). pair_style
+// mps/elastoplastic computes the step's update into the trial arrays; this fix commits it at the
+// end of every step, so a force evaluation repeated at the same positions (run setup, rerun)
+// changes nothing. The committed state moves with its atoms and is written to restart files.
 class FixMPSPlastic : public Fix {
  public:
   FixMPSPlastic(class LAMMPS *, int, char **);
@@ -47,7 +47,7 @@ class FixMPSPlastic : public Fix {
   static constexpr int NVALUES = 9;
   double **state;
   double **trial;
-  double **output; // per-atom array for dumps: equivalent plastic strain, temperature
+  double **output;            // per-atom array for dumps: equivalent plastic strain, temperature
   double initial_temperature; // <= 0: each material's reference temperature
   enum class Hardening { automatic, curve, johnson_cook } hardening;
 
@@ -58,7 +58,7 @@ class FixMPSPlastic : public Fix {
   void fill_output();
 };
 
-}    // namespace LAMMPS_NS
+} // namespace LAMMPS_NS
 
 #endif
 #endif

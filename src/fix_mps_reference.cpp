@@ -16,9 +16,9 @@
 
 using namespace LAMMPS_NS;
 
-FixMPSReference::FixMPSReference(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), built(false), maxpartner(1), npartner(nullptr), partner(nullptr),
-    x0(nullptr), nbroken(0), npairvalues(0), pairvalues(nullptr)
+FixMPSReference::FixMPSReference(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg), built(false), maxpartner(1), npartner(nullptr), partner(nullptr),
+      x0(nullptr), nbroken(0), npairvalues(0), pairvalues(nullptr)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix MPS_REFERENCE command: it is internal");
   restart_global = 1;
@@ -139,9 +139,9 @@ void FixMPSReference::drop_partner(int i, int k)
 double FixMPSReference::memory_usage()
 {
   const int nmax = atom->nmax;
-  return (double) nmax * sizeof(int) + (double) nmax * maxpartner * sizeof(tagint) +
-      (double) nmax * 3 * sizeof(double) +
-      (double) nmax * maxpartner * npairvalues * sizeof(double);
+  return (double)nmax * sizeof(int) + (double)nmax * maxpartner * sizeof(tagint) +
+         (double)nmax * 3 * sizeof(double) +
+         (double)nmax * maxpartner * npairvalues * sizeof(double);
 }
 
 void FixMPSReference::grow_arrays(int nmax)
@@ -181,7 +181,7 @@ int FixMPSReference::unpack_exchange(int nlocal, double *buf)
   x0[nlocal][1] = buf[m++];
   x0[nlocal][2] = buf[m++];
   npartner[nlocal] = static_cast<int>(buf[m++]);
-  for (int k = 0; k < npartner[nlocal]; k++) partner[nlocal][k] = (tagint) ubuf(buf[m++]).i;
+  for (int k = 0; k < npartner[nlocal]; k++) partner[nlocal][k] = (tagint)ubuf(buf[m++]).i;
   for (int v = 0; v < npartner[nlocal] * npairvalues; v++) pairvalues[nlocal][v] = buf[m++];
   return m;
 }
@@ -222,8 +222,8 @@ int FixMPSReference::unpack_border(int n, int first, double *buf)
 void FixMPSReference::write_restart(FILE *fp)
 {
   if (comm->me == 0) {
-    double list[7] = {1.0, built ? 1.0 : 0.0, (double) maxpartner, prd0[0], prd0[1], prd0[2],
-                      (double) npairvalues};
+    double list[7] = {1.0,     built ? 1.0 : 0.0, (double)maxpartner, prd0[0],
+                      prd0[1], prd0[2],           (double)npairvalues};
     int size = 7 * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
     fwrite(list, sizeof(double), 7, fp);
@@ -264,10 +264,17 @@ void FixMPSReference::unpack_restart(int nlocal, int nth)
   x0[nlocal][2] = extra[nlocal][m++];
   npartner[nlocal] = static_cast<int>(extra[nlocal][m++]);
   for (int k = 0; k < npartner[nlocal]; k++)
-    partner[nlocal][k] = (tagint) ubuf(extra[nlocal][m++]).i;
-  for (int v = 0; v < npartner[nlocal] * npairvalues; v++) pairvalues[nlocal][v] = extra[nlocal][m++];
+    partner[nlocal][k] = (tagint)ubuf(extra[nlocal][m++]).i;
+  for (int v = 0; v < npartner[nlocal] * npairvalues; v++)
+    pairvalues[nlocal][v] = extra[nlocal][m++];
 }
 
-int FixMPSReference::size_restart(int i) { return 5 + npartner[i] * (1 + npairvalues); }
+int FixMPSReference::size_restart(int i)
+{
+  return 5 + npartner[i] * (1 + npairvalues);
+}
 
-int FixMPSReference::maxsize_restart() { return 5 + maxpartner * (1 + npairvalues); }
+int FixMPSReference::maxsize_restart()
+{
+  return 5 + maxpartner * (1 + npairvalues);
+}

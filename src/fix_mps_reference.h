@@ -51,21 +51,21 @@ class FixMPSReference : public Fix {
   // Copy pair value `from` to `to` for every bond of the owned atoms (commit a trial state).
   void copy_pair_value(int from, int to);
 
-  bool built;      // families exist (from setup or a restart file)
-  int maxpartner;  // global maximum family size
-  int *npartner;   // family size per atom
-  tagint **partner; // partner IDs
-  double **x0;     // reference positions (owned and ghost atoms)
-  bigint nbroken;  // bonds dropped on this rank since the start
-  double prd0[3];  // box lengths when the families were made (minimum image of X0_j - X0_i)
-  int npairvalues; // values per partner
+  bool built;          // families exist (from setup or a restart file)
+  int maxpartner;      // global maximum family size
+  int *npartner;       // family size per atom
+  tagint **partner;    // partner IDs
+  double **x0;         // reference positions (owned and ghost atoms)
+  bigint nbroken;      // bonds dropped on this rank since the start
+  double prd0[3];      // box lengths when the families were made (minimum image of X0_j - X0_i)
+  int npairvalues;     // values per partner
   double **pairvalues; // [atom][partner slot * npairvalues + value]
 
  private:
   void set_maxpartner(int);
 };
 
-}    // namespace LAMMPS_NS
+} // namespace LAMMPS_NS
 
 #endif
 #endif

@@ -12,7 +12,10 @@
 
 using namespace LAMMPS_NS;
 
-static Pair *pair_creator(LAMMPS *lmp) { return new PairMPSElastoplastic(lmp); }
+static Pair *pair_creator(LAMMPS *lmp)
+{
+  return new PairMPSElastoplastic(lmp);
+}
 
 static Fix *fix_plastic_creator(LAMMPS *lmp, int argc, char **argv)
 {
@@ -31,7 +34,7 @@ static Compute *compute_strain_creator(LAMMPS *lmp, int argc, char **argv)
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 {
-  auto register_plugin = (lammpsplugin_regfunc) regfunc;
+  auto register_plugin = (lammpsplugin_regfunc)regfunc;
   lammpsplugin_t plugin;
   plugin.version = LAMMPS_VERSION;
   plugin.author = "lammps-mps developers";
@@ -40,24 +43,24 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.style = "pair";
   plugin.name = "mps/elastoplastic";
   plugin.info = "MPS elastic-plastic solids (pairwise and tensor formulations)";
-  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_creator;
+  plugin.creator.v1 = (lammpsplugin_factory1 *)&pair_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "fix";
   plugin.name = "mps/plastic";
   plugin.info = "plastic state of MPS solids";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_plastic_creator;
+  plugin.creator.v2 = (lammpsplugin_factory2 *)&fix_plastic_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "fix";
   plugin.name = "MPS_REFERENCE";
   plugin.info = "internal: reference configuration and families of MPS solids";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_reference_creator;
+  plugin.creator.v2 = (lammpsplugin_factory2 *)&fix_reference_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "compute";
   plugin.name = "mps/strain";
   plugin.info = "per-atom strain and stress of MPS solids";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_strain_creator;
+  plugin.creator.v2 = (lammpsplugin_factory2 *)&compute_strain_creator;
   (*register_plugin)(&plugin, lmp);
 }

@@ -34,17 +34,17 @@ using mps::Mat;
 
 static constexpr char FIX_ID[] = "MPS_REFERENCE";
 
-PairMPSElastoplastic::PairMPSElastoplastic(LAMMPS *lmp) :
-    Pair(lmp), form(Formulation::tensor), kin(mps::Kinematics::three_d),
-    weight_kind(mps::WeightKind::standard), re_factor(1.5), re_length(0.0), alpha_hourglass(0.5),
-    break_factor(1.5), have_contact(false), contact_settings(nullptr), contact(nullptr),
-    contact_needs_velocity(false), contact_adhesion(false), contact_offset(nullptr),
-    contact_j(nullptr), contact_capacity(0), type_material(nullptr), type_body(nullptr),
-    type_spacing(nullptr), re_pair(nullptr), fixref(nullptr), plastic(nullptr), list_family(nullptr),
-    nmax_cache(0), cache_offset(nullptr), cache_j(nullptr), cache_capacity(0), cache_stamp(-1),
-    nmax_atom(0), volume(nullptr), n0(nullptr), shape_inv(nullptr), hg_stiffness(nullptr),
-    defgrad(nullptr), kirchhoff(nullptr), theta(nullptr), coef(nullptr), ncoef(0), comm_first(0),
-    comm_count(0)
+PairMPSElastoplastic::PairMPSElastoplastic(LAMMPS *lmp)
+    : Pair(lmp), form(Formulation::tensor), kin(mps::Kinematics::three_d),
+      weight_kind(mps::WeightKind::standard), re_factor(DEFAULT_RE), re_length(0.0),
+      alpha_hourglass(DEFAULT_HOURGLASS), break_factor(DEFAULT_BREAK), have_contact(false),
+      contact_settings(nullptr), contact(nullptr), contact_needs_velocity(false),
+      contact_adhesion(false), contact_offset(nullptr), contact_j(nullptr), contact_capacity(0),
+      type_material(nullptr), type_body(nullptr), type_spacing(nullptr), re_pair(nullptr),
+      fixref(nullptr), plastic(nullptr), list_family(nullptr), nmax_cache(0), cache_offset(nullptr),
+      cache_j(nullptr), cache_w(nullptr), cache_r0(nullptr), cache_capacity(0), cache_stamp(-1), nmax_atom(0), volume(nullptr),
+      n0(nullptr), shape_inv(nullptr), hg_stiffness(nullptr), defgrad(nullptr), kirchhoff(nullptr),
+      theta(nullptr), coef(nullptr), ncoef(0), comm_first(0), comm_count(0)
 {
   single_enable = 0;
   restartinfo = 0;
@@ -72,6 +72,8 @@ PairMPSElastoplastic::~PairMPSElastoplastic()
   memory->destroy(contact_j);
   memory->destroy(cache_offset);
   memory->destroy(cache_j);
+  memory->destroy(cache_w);
+  memory->destroy(cache_r0);
   memory->destroy(volume);
   memory->destroy(n0);
   memory->destroy(shape_inv);
@@ -90,14 +92,21 @@ void PairMPSElastoplastic::settings(int narg, char **arg)
   if (narg < 2)
     utils::missing_cmd_args(FLERR, "pair_style mps/elastoplastic",
                             error); // formulation and kinematics are required
+  // a re-issued pair_style starts from the defaults, not from the previous settings
+  weight_kind = mps::WeightKind::standard;
+  re_factor = DEFAULT_RE;
+  re_length = 0.0;
+  alpha_hourglass = DEFAULT_HOURGLASS;
+  break_factor = DEFAULT_BREAK;
+
   const std::string f = arg[0];
   if (f == "tensor")
     form = Formulation::tensor;
   else if (f == "pairwise")
     form = Formulation::pairwise;
   else
-    error->all(FLERR, "Unknown pair_style mps/elastoplastic formulation '{}': use tensor or pairwise",
-               f);
+    error->all(FLERR,
+               "Unknown pair_style mps/elastoplastic formulation '{}': use tensor or pairwise", f);
   const std::string k = arg[1];
   if (k == "plane_strain")
     kin = mps::Kinematics::plane_strain;
@@ -143,7 +152,7 @@ void PairMPSElastoplastic::settings(int narg, char **arg)
       error->all(FLERR, "Unknown pair_style mps/elastoplastic keyword '{}'", key);
     }
   }
-  if (form == Formulation::pairwise && alpha_hourglass != 0.5)
+  if (form == Formulation::pairwise && alpha_hourglass != DEFAULT_HOURGLASS)
     error->warning(FLERR, "pair_style mps/elastoplastic: hourglass has no effect with pairwise");
 }
 
@@ -223,7 +232,8 @@ void PairMPSElastoplastic::parse_contact(int ilo, int ihi, int jlo, int jhi, int
   for (int iarg = 0; iarg < narg; iarg++) {
     const std::string key = arg[iarg];
     auto value = [&](const char *what) {
-      if (iarg + 1 >= narg) error->all(FLERR, "pair_coeff contact keyword '{}' needs {}", key, what);
+      if (iarg + 1 >= narg)
+        error->all(FLERR, "pair_coeff contact keyword '{}' needs {}", key, what);
       return utils::numeric(FLERR, arg[++iarg], false, lmp);
     };
     if (key == "range") {
@@ -311,8 +321,9 @@ void PairMPSElastoplastic::read_material_file(const std::string &file)
 void PairMPSElastoplastic::init_style()
 {
   if (strcmp(update->unit_style, "si") != 0)
-    error->all(FLERR, "Pair style mps/elastoplastic requires units si (material files are SI), not "
-                      "units {}",
+    error->all(FLERR,
+               "Pair style mps/elastoplastic requires units si (material files are SI), not "
+               "units {}",
                update->unit_style);
   if (!atom->tag_enable) error->all(FLERR, "Pair style mps/elastoplastic requires atom IDs");
   if (atom->map_style == Atom::MAP_NONE)
@@ -326,8 +337,9 @@ void PairMPSElastoplastic::init_style()
   const int ntypes = atom->ntypes;
   for (int i = 1; i <= ntypes; i++)
     if (type_material[i] < 0)
-      error->all(FLERR, "Pair style mps/elastoplastic: atom type {} has no material (pair_coeff {} "
-                        "{} file material)",
+      error->all(FLERR,
+                 "Pair style mps/elastoplastic: atom type {} has no material (pair_coeff {} "
+                 "{} file material)",
                  i, i, i);
 
   laws.clear();
@@ -362,6 +374,17 @@ void PairMPSElastoplastic::init_style()
     }
   if (remax <= 0.0) error->all(FLERR, "Pair style mps/elastoplastic: no particle of any type");
 
+  double l0min = 0.0;
+  for (int t = 1; t <= ntypes; t++)
+    if (type_spacing[t] > 0.0)
+      l0min = (l0min == 0.0) ? type_spacing[t] : MIN(l0min, type_spacing[t]);
+  if (comm->me == 0 && neighbor->skin > l0min)
+    error->warning(FLERR,
+                   "Neighbor skin {} exceeds the particle spacing {}: every rebuild and ghost "
+                   "exchange then covers far more particles than needed (try 'neighbor {} "
+                   "bin')",
+                   neighbor->skin, l0min, 0.3 * l0min);
+
   // Families reach as far as break_factor * re: ghosts must cover that plus the skin.
   const double ghost_range = break_factor * remax + neighbor->skin;
   if (comm->cutghostuser < ghost_range) comm->cutghostuser = ghost_range;
@@ -372,8 +395,9 @@ void PairMPSElastoplastic::init_style()
       if (type_body[i] == type_body[j]) continue;
       const auto &c = contact_settings[i][j];
       if (!c.set)
-        error->all(FLERR, "Types {} and {} belong to different bodies ({} and {}) and need "
-                          "'pair_coeff {} {} contact ...'",
+        error->all(FLERR,
+                   "Types {} and {} belong to different bodies ({} and {}) and need "
+                   "'pair_coeff {} {} contact ...'",
                    i, j, type_body[i], type_body[j], i, j);
       have_contact = true;
       if (c.zeta > 0.0 || c.friction > 0.0) contact_needs_velocity = true;
@@ -393,10 +417,9 @@ void PairMPSElastoplastic::init_style()
 
   fixref = dynamic_cast<FixMPSReference *>(modify->get_fix_by_id(FIX_ID));
   if (!fixref)
-    fixref = dynamic_cast<FixMPSReference *>(
-        modify->add_fix(fmt::format("{} all {}", FIX_ID, FIX_ID)));
+    fixref =
+        dynamic_cast<FixMPSReference *>(modify->add_fix(fmt::format("{} all {}", FIX_ID, FIX_ID)));
   cache_stamp = -1;
-
 
   if (plastic && form == Formulation::pairwise) fixref->set_pair_values(2);
   ncoef = form == Formulation::tensor ? dim * dim + 1 : (plastic ? 4 : 2);
@@ -410,12 +433,14 @@ void PairMPSElastoplastic::select_hardening()
 {
   for (auto &law : laws) {
     const auto &m = law.data;
-    const bool want_jc = plastic->hardening == FixMPSPlastic::Hardening::johnson_cook ||
+    const bool want_jc =
+        plastic->hardening == FixMPSPlastic::Hardening::johnson_cook ||
         (plastic->hardening == FixMPSPlastic::Hardening::automatic && m.has_johnson_cook);
     if (want_jc) {
       if (!m.has_johnson_cook)
-        error->all(FLERR, "fix mps/plastic hardening johnson_cook: material '{}' has no "
-                          "johnson_cook line",
+        error->all(FLERR,
+                   "fix mps/plastic hardening johnson_cook: material '{}' has no "
+                   "johnson_cook line",
                    m.name);
       law.flow = MaterialLaw::Flow::johnson_cook;
       law.jc.p = m.jc;
@@ -423,8 +448,9 @@ void PairMPSElastoplastic::select_hardening()
       law.jc.T_melt = m.melting_temperature;
     } else {
       if (m.curve.empty())
-        error->all(FLERR, "fix mps/plastic: material '{}' has neither a 'curve' nor a "
-                          "'johnson_cook' line",
+        error->all(FLERR,
+                   "fix mps/plastic: material '{}' has neither a 'curve' nor a "
+                   "'johnson_cook' line",
                    m.name);
       law.flow = MaterialLaw::Flow::curve;
       law.curve = mps::TabulatedHardening(m.curve, m.youngs);
@@ -435,10 +461,10 @@ void PairMPSElastoplastic::select_hardening()
 void PairMPSElastoplastic::print_laws()
 {
   if (comm->me != 0) return;
-  std::string s = fmt::format("pair mps/elastoplastic: {} formulation, {} kinematics, weight {}",
-                              form == Formulation::tensor ? "tensor" : "pairwise",
-                              mps::kinematics_name(kin),
-                              weight_kind == mps::WeightKind::standard ? "standard" : "cubic");
+  std::string s =
+      fmt::format("pair mps/elastoplastic: {} formulation, {} kinematics, weight {}",
+                  form == Formulation::tensor ? "tensor" : "pairwise", mps::kinematics_name(kin),
+                  weight_kind == mps::WeightKind::standard ? "standard" : "cubic");
   if (form == Formulation::tensor) s += fmt::format(", hourglass {}", alpha_hourglass);
   s += fmt::format(", break {}\n", break_factor);
   double dtmin = 0.0;
@@ -454,13 +480,15 @@ void PairMPSElastoplastic::print_laws()
                      t, type_body[t], law.data.name, l0, re_pair[t][t], law.elastic.lambda,
                      law.elastic.mu, law.elastic.c_p, law.elastic.c_s, law.elastic.c_bar, dt);
     if (law.flow == MaterialLaw::Flow::curve)
-      s += fmt::format("    J2 plasticity, tabulated hardening from {} curve points, yield {:.6g}\n",
-                       law.curve.sigma.size(), law.curve.sigma[0]);
+      s +=
+          fmt::format("    J2 plasticity, tabulated hardening from {} curve points, yield {:.6g}\n",
+                      law.curve.sigma.size(), law.curve.sigma[0]);
     else if (law.flow == MaterialLaw::Flow::johnson_cook)
-      s += fmt::format("    J2 plasticity, Johnson-Cook A {:.6g} B {:.6g} n {:.6g} C {:.6g} m {:.6g} "
-                       "rate0 {:.6g} T_ref {:.6g} T_melt {:.6g}, Taylor-Quinney {:.3g}\n",
-                       law.jc.p.A, law.jc.p.B, law.jc.p.n, law.jc.p.C, law.jc.p.m, law.jc.p.rate0,
-                       law.jc.T_ref, law.jc.T_melt, law.data.taylor_quinney);
+      s += fmt::format(
+          "    J2 plasticity, Johnson-Cook A {:.6g} B {:.6g} n {:.6g} C {:.6g} m {:.6g} "
+          "rate0 {:.6g} T_ref {:.6g} T_melt {:.6g}, Taylor-Quinney {:.3g}\n",
+          law.jc.p.A, law.jc.p.B, law.jc.p.n, law.jc.p.C, law.jc.p.m, law.jc.p.rate0, law.jc.T_ref,
+          law.jc.T_melt, law.data.taylor_quinney);
   }
   utils::logmesg(lmp, s);
   if (update->dt > dtmin)
@@ -602,6 +630,10 @@ void PairMPSElastoplastic::refresh_cache()
     cache_capacity = total + total / 8 + 16;
     memory->destroy(cache_j);
     memory->create(cache_j, cache_capacity, "pair:cache_j");
+    memory->destroy(cache_w);
+    memory->create(cache_w, cache_capacity, "pair:cache_w");
+    memory->destroy(cache_r0);
+    if (form == Formulation::pairwise) memory->create(cache_r0, cache_capacity, "pair:cache_r0");
   }
 
   for (int i = 0; i < nall; i++) {
@@ -643,7 +675,10 @@ void PairMPSElastoplastic::refresh_cache()
       else
         reference_vector<3, false>(i, j, X);
       const double r2 = X[0] * X[0] + X[1] * X[1] + X[2] * X[2];
-      const double w = mps::weight(weight_kind, std::sqrt(r2), re_pair[itype][type[j]]);
+      const double r0 = std::sqrt(r2);
+      const double w = mps::weight(weight_kind, r0, re_pair[itype][type[j]]);
+      cache_w[c] = w;
+      if (cache_r0) cache_r0[c] = r0;
       sum_w += w;
       sum_wr2 += w * r2;
       mps::accumulate_outer<3>(K, w, X, X);
@@ -694,19 +729,31 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
   const bool vir = vflag_either != 0;
   const int dim = domain->dimension;
 
-#define MPS_DISPATCH(FN, D, ...)                                                                 \
-  if (ev) {                                                                                       \
-    if (vir) {                                                                                    \
-      if (periodic) FN<D, true, true, true __VA_ARGS__>(); else FN<D, true, true, false __VA_ARGS__>(); \
-    } else {                                                                                      \
-      if (periodic) FN<D, true, false, true __VA_ARGS__>(); else FN<D, true, false, false __VA_ARGS__>(); \
-    }                                                                                             \
-  } else {                                                                                        \
-    if (vir) {                                                                                    \
-      if (periodic) FN<D, false, true, true __VA_ARGS__>(); else FN<D, false, true, false __VA_ARGS__>(); \
-    } else {                                                                                      \
-      if (periodic) FN<D, false, false, true __VA_ARGS__>(); else FN<D, false, false, false __VA_ARGS__>(); \
-    }                                                                                             \
+#define MPS_DISPATCH(FN, D, ...)                                                                   \
+  if (ev) {                                                                                        \
+    if (vir) {                                                                                     \
+      if (periodic)                                                                                \
+        FN<D, true, true, true __VA_ARGS__>();                                                     \
+      else                                                                                         \
+        FN<D, true, true, false __VA_ARGS__>();                                                    \
+    } else {                                                                                       \
+      if (periodic)                                                                                \
+        FN<D, true, false, true __VA_ARGS__>();                                                    \
+      else                                                                                         \
+        FN<D, true, false, false __VA_ARGS__>();                                                   \
+    }                                                                                              \
+  } else {                                                                                         \
+    if (vir) {                                                                                     \
+      if (periodic)                                                                                \
+        FN<D, false, true, true __VA_ARGS__>();                                                    \
+      else                                                                                         \
+        FN<D, false, true, false __VA_ARGS__>();                                                   \
+    } else {                                                                                       \
+      if (periodic)                                                                                \
+        FN<D, false, false, true __VA_ARGS__>();                                                   \
+      else                                                                                         \
+        FN<D, false, false, false __VA_ARGS__>();                                                  \
+    }                                                                                              \
   }
 
   if (form == Formulation::tensor) {
@@ -751,15 +798,27 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
     }
     if (dim == 2) {
       if (ev) {
-        if (vir) compute_contact<2, true, true>(); else compute_contact<2, true, false>();
+        if (vir)
+          compute_contact<2, true, true>();
+        else
+          compute_contact<2, true, false>();
       } else {
-        if (vir) compute_contact<2, false, true>(); else compute_contact<2, false, false>();
+        if (vir)
+          compute_contact<2, false, true>();
+        else
+          compute_contact<2, false, false>();
       }
     } else {
       if (ev) {
-        if (vir) compute_contact<3, true, true>(); else compute_contact<3, true, false>();
+        if (vir)
+          compute_contact<3, true, true>();
+        else
+          compute_contact<3, true, false>();
       } else {
-        if (vir) compute_contact<3, false, true>(); else compute_contact<3, false, false>();
+        if (vir)
+          compute_contact<3, false, true>();
+        else
+          compute_contact<3, false, false>();
       }
     }
   }
@@ -878,7 +937,9 @@ bool PairMPSElastoplastic::tensor_stress(int i, const MaterialLaw &law, const Ma
       };
       ok = mps::j2_update(F3, law.elastic.bulk, law.elastic.mu, flow, js, r);
     } else {
-      auto flow = [&](double da, double &sy, double &dsy) { law.curve.eval(alpha_n + da, sy, dsy); };
+      auto flow = [&](double da, double &sy, double &dsy) {
+        law.curve.eval(alpha_n + da, sy, dsy);
+      };
       ok = mps::j2_update(F3, law.elastic.bulk, law.elastic.mu, flow, js, r);
     }
     if (!ok) return false;
@@ -915,14 +976,10 @@ void PairMPSElastoplastic::compute_tensor()
     double sum_wx2 = 0.0;
     for (int c = cache_offset[i]; c < cache_offset[i + 1]; c++) {
       const int j = cache_j[c];
+      const double w = cache_w[c];
       double X[D], dx[D];
       reference_vector<D, PERIODIC>(i, j, X);
-      double r2 = 0.0;
-      for (int a = 0; a < D; a++) {
-        dx[a] = x[j][a] - x[i][a];
-        r2 += X[a] * X[a];
-      }
-      const double w = mps::weight(weight_kind, std::sqrt(r2), re_pair[itype][type[j]]);
+      for (int a = 0; a < D; a++) dx[a] = x[j][a] - x[i][a];
       mps::accumulate_outer<D>(G, w, dx, X);
       if constexpr (EFLAG)
         for (int a = 0; a < D; a++) sum_wx2 += w * dx[a] * dx[a];
@@ -940,7 +997,7 @@ void PairMPSElastoplastic::compute_tensor()
       // the 2D plane-stress law (elastic only: fix mps/plastic refuses plane stress)
       Mat<2> F2 = mps::in_plane(mps::embed(F, 1.0)), tau, P2;
       ok = mps::neo_hookean<2>(F2, law.elastic.bulk, law.elastic.mu, tau, W) &&
-          mps::first_piola<2>(F2, tau, P2);
+           mps::first_piola<2>(F2, tau, P2);
       if (ok) {
         const Mat<3> t3 = mps::embed(tau, 0.0), P3 = mps::embed(P2, 0.0);
         memcpy(kirchhoff[i], &t3.a[0][0], 9 * sizeof(double));
@@ -988,7 +1045,6 @@ void PairMPSElastoplastic::compute_tensor()
 
   // pass 2: forces on the owned particles
   for (int i = 0; i < nlocal; i++) {
-    const int itype = type[i];
     mps::TensorParticle<D> ci;
     for (int a = 0; a < D; a++)
       for (int b = 0; b < D; b++) ci.B.a[a][b] = coef[i][D * a + b];
@@ -996,14 +1052,10 @@ void PairMPSElastoplastic::compute_tensor()
     double fi[D] = {};
     for (int c = cache_offset[i]; c < cache_offset[i + 1]; c++) {
       const int j = cache_j[c];
+      const double w = cache_w[c];
       double X[D], dx[D];
       reference_vector<D, PERIODIC>(i, j, X);
-      double r2 = 0.0;
-      for (int a = 0; a < D; a++) {
-        dx[a] = x[j][a] - x[i][a];
-        r2 += X[a] * X[a];
-      }
-      const double w = mps::weight(weight_kind, std::sqrt(r2), re_pair[itype][type[j]]);
+      for (int a = 0; a < D; a++) dx[a] = x[j][a] - x[i][a];
       mps::TensorParticle<D> cj;
       for (int a = 0; a < D; a++)
         for (int b = 0; b < D; b++) cj.B.a[a][b] = coef[j][D * a + b];
@@ -1020,10 +1072,9 @@ void PairMPSElastoplastic::compute_tensor()
 // Plastic flow of one particle in the pairwise formulation: the flow functor of its material
 // evaluated at its committed state; writes the trial per-particle state for fix mps/plastic.
 template <class Return>
-static mps::PairwisePlasticResult pairwise_flow(const Return &ret, double alpha_n, double T_n,
-                                                double dt, bool jc,
-                                                const mps::TabulatedHardening &curve,
-                                                const mps::JohnsonCookHardening &johnson_cook)
+static mps::PairwisePlasticResult
+pairwise_flow(const Return &ret, double alpha_n, double T_n, double dt, bool jc,
+              const mps::TabulatedHardening &curve, const mps::JohnsonCookHardening &johnson_cook)
 {
   if (jc)
     return ret([&](double da, double &sy, double &dsy) {
@@ -1042,19 +1093,17 @@ void PairMPSElastoplastic::compute_pairwise()
   // coef columns: [0] c_vol [1] c_dev, and with plasticity [2] theta [3] delta
   const int npv = PLASTIC ? fixref->npairvalues : 0;
 
-  // pair strain eps_ij = r / r0 - 1 with r0 = |X_ij|, r = |x_ij|, and the weight
-  auto pair_strain = [&](int i, int j, double &r0, double &r, double &w, double *dx) {
-    double X[D];
-    reference_vector<D, PERIODIC>(i, j, X);
-    double r02 = 0.0, r2 = 0.0;
+  // pair strain eps_ij = r / r0 - 1 with r0 = |X_ij|, r = |x_ij|, and the weight, of cache slot c
+  auto pair_strain = [&](int i, int c, double &r0, double &r, double &w, double *dx) {
+    const int j = cache_j[c];
+    double r2 = 0.0;
     for (int a = 0; a < D; a++) {
       dx[a] = x[j][a] - x[i][a];
-      r02 += X[a] * X[a];
       r2 += dx[a] * dx[a];
     }
-    r0 = std::sqrt(r02);
+    r0 = cache_r0[c];
     r = std::sqrt(r2);
-    w = mps::weight(weight_kind, r0, re_pair[type[i]][type[j]]);
+    w = cache_w[c];
     return r / r0 - 1.0;
   };
 
@@ -1063,7 +1112,7 @@ void PairMPSElastoplastic::compute_pairwise()
     double sum_we = 0.0;
     for (int c = cache_offset[i]; c < cache_offset[i + 1]; c++) {
       double r0, r, w, dx[D];
-      const double eps = pair_strain(i, cache_j[c], r0, r, w, dx);
+      const double eps = pair_strain(i, c, r0, r, w, dx);
       sum_we += w * eps;
     }
     theta[i] = D * sum_we / n0[i];
@@ -1073,7 +1122,7 @@ void PairMPSElastoplastic::compute_pairwise()
       double sum_wee = 0.0;
       for (int c = cache_offset[i]; c < cache_offset[i + 1]; c++) {
         double r0, r, w, dx[D];
-        const double eps = pair_strain(i, cache_j[c], r0, r, w, dx);
+        const double eps = pair_strain(i, c, r0, r, w, dx);
         const double ee = eps - theta[i] / D - pv[(c - cache_offset[i]) * npv];
         sum_wee += w * ee * ee;
       }
@@ -1113,7 +1162,7 @@ void PairMPSElastoplastic::compute_pairwise()
       for (int c = cache_offset[i]; c < cache_offset[i + 1]; c++) {
         const int j = cache_j[c];
         double r0, r, w, dx[D];
-        const double eps = pair_strain(i, j, r0, r, w, dx);
+        const double eps = pair_strain(i, c, r0, r, w, dx);
         double *p = pv + (c - cache_offset[i]) * npv;
         const double pn = p[0] + 0.5 * (dl_i * (eps - th_i / D - p[0]) +
                                         coef[j][3] * (eps - coef[j][2] / D - p[0]));
@@ -1139,7 +1188,7 @@ void PairMPSElastoplastic::compute_pairwise()
       double sum_we2 = 0.0;
       for (int c = cache_offset[i]; c < cache_offset[i + 1]; c++) {
         double r0, r, w, dx[D];
-        const double eps = pair_strain(i, cache_j[c], r0, r, w, dx);
+        const double eps = pair_strain(i, c, r0, r, w, dx);
         sum_we2 += w * eps * eps;
       }
       const double e = mps::pairwise_energy(theta[i], n0[i], volume[i], law.bulk_pairwise,
@@ -1160,7 +1209,7 @@ void PairMPSElastoplastic::compute_pairwise()
     for (int c = cache_offset[i]; c < cache_offset[i + 1]; c++) {
       const int j = cache_j[c];
       double r0, r, w, dx[D];
-      const double eps = pair_strain(i, j, r0, r, w, dx);
+      const double eps = pair_strain(i, c, r0, r, w, dx);
       const double pe = PLASTIC ? pv[(c - cache_offset[i]) * npv + 1] : 0.0;
       const mps::PairwiseParticle pj{0.0, coef[j][0], coef[j][1]};
       const double t = mps::pairwise_pair_tension(pi, pj, w, eps - pe);
@@ -1198,7 +1247,7 @@ void PairMPSElastoplastic::unpack_forward_comm(int n, int first, double *buf)
 double PairMPSElastoplastic::memory_usage()
 {
   double bytes = Pair::memory_usage();
-  bytes += (double) nmax_atom * (4 + 9 * 3 + ncoef) * sizeof(double);
-  bytes += (double) nmax_cache * sizeof(int) + (double) cache_capacity * sizeof(int);
+  bytes += (double)nmax_atom * (4 + 9 * 3 + ncoef) * sizeof(double);
+  bytes += (double)nmax_cache * sizeof(int) + (double)cache_capacity * sizeof(int);
   return bytes;
 }

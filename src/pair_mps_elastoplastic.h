@@ -69,11 +69,15 @@ class PairMPSElastoplastic : public Pair {
     mps::JohnsonCookHardening jc;
   };
 
+  static constexpr double DEFAULT_RE = 1.5; // in particle spacings (doc/validation.md)
+  static constexpr double DEFAULT_HOURGLASS = 0.5;
+  static constexpr double DEFAULT_BREAK = 1.5;
+
   Formulation form;
   mps::Kinematics kin;
   mps::WeightKind weight_kind;
-  double re_factor;  // re as a multiple of the particle spacing (0: re_length in force)
-  double re_length;  // re as a length
+  double re_factor; // re as a multiple of the particle spacing (0: re_length in force)
+  double re_length; // re as a length
   double alpha_hourglass;
   double break_factor; // family bonds longer than break_factor * re are dropped
   bool have_contact;
@@ -81,9 +85,9 @@ class PairMPSElastoplastic : public Pair {
   // pair_coeff I J contact keywords, resolved into contact[I][J] laws at init_one
   struct ContactSettings {
     bool set = false;
-    double range = 1.0;      // contact distance / mean spacing
-    double stiffness = 1.0;  // k_n / (E* l0^(d-2)), E* the harmonic mean of the moduli
-    double zeta = 0.0;       // normal damping ratio
+    double range = 1.0;     // contact distance / mean spacing
+    double stiffness = 1.0; // k_n / (E* l0^(d-2)), E* the harmonic mean of the moduli
+    double zeta = 0.0;      // normal damping ratio
     double friction = 0.0;
     double slip = 1.0;       // m/s
     double strength = 0.0;   // cohesive strength (Pa), 0: no adhesion
@@ -100,7 +104,7 @@ class PairMPSElastoplastic : public Pair {
   int *type_material; // index into materials, -1 if unset
   int *type_body;     // body id, 0 if unset
   double *type_spacing;
-  double **re_pair;   // family radius per type pair
+  double **re_pair; // family radius per type pair
 
   FixMPSReference *fixref;
   FixMPSPlastic *plastic; // null: purely elastic, no plastic state and no plastic branch
@@ -108,21 +112,23 @@ class PairMPSElastoplastic : public Pair {
 
   // Family cache in local indices, refreshed whenever neighbour lists are rebuilt.
   int nmax_cache;
-  int *cache_offset;   // [nlocal+1]
-  int *cache_j;        // local index of the partner (closest image)
+  int *cache_offset; // [nlocal+1]
+  int *cache_j;      // local index of the partner (closest image)
+  double *cache_w;   // weight w(|X_ij|), fixed while the family is: no sqrt or division per step
+  double *cache_r0;  // |X_ij| (pairwise formulation only)
   int cache_capacity;
-  bigint cache_stamp;  // neighbor->ncalls at the last refresh, -1 = stale
+  bigint cache_stamp; // neighbor->ncalls at the last refresh, -1 = stale
 
   // Per-atom fields (owned atoms unless noted).
   int nmax_atom;
-  double *volume;      // owned and ghost
-  double *n0;          // reference number density
-  double **shape_inv;  // A_i (tensor), 3x3 row-major
+  double *volume;     // owned and ghost
+  double *n0;         // reference number density
+  double **shape_inv; // A_i (tensor), 3x3 row-major
   double *hg_stiffness;
   double **defgrad;
   double **kirchhoff;
   double *theta;
-  double **coef;       // force coefficients, owned and ghost (forward communicated)
+  double **coef; // force coefficients, owned and ghost (forward communicated)
   int ncoef;
   int comm_first, comm_count; // the columns of coef the next forward_comm sends
 
@@ -146,7 +152,7 @@ class PairMPSElastoplastic : public Pair {
   template <int D, bool PERIODIC> void reference_vector(int i, int j, double *X) const;
 };
 
-}    // namespace LAMMPS_NS
+} // namespace LAMMPS_NS
 
 #endif
 #endif

@@ -18,11 +18,12 @@
 
 namespace {
 
-const char *const kUsage = "usage: mps_period [--column K] [--tmin T] [--value] FILE   (FILE - reads stdin)\n"
-                           "  --column K   column holding y, counted from 1 (default 2; t is 1)\n"
-                           "  --tmin T     ignore samples with t < T\n"
-                           "  --value      print only the period (for LAMMPS file variables)\n"
-                           "prints: period <T> frequency <f> samples <n>\n";
+const char *const kUsage =
+    "usage: mps_period [--column K] [--tmin T] [--value] FILE   (FILE - reads stdin)\n"
+    "  --column K   column holding y, counted from 1 (default 2; t is 1)\n"
+    "  --tmin T     ignore samples with t < T\n"
+    "  --value      print only the period (for LAMMPS file variables)\n"
+    "prints: period <T> frequency <f> samples <n>\n";
 
 // Sample spacings may differ from the mean spacing by this much (relative) before the series
 // counts as non-uniform.

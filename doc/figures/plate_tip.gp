@@ -10,9 +10,12 @@ set ylabel "tip deflection y (m)"
 set xrange [0:0.7623]
 set grid
 set key top right box opaque
+set yrange [-0.15:0.17]
 T_thin = 0.2541
 T_fe = 0.2552
 set arrow from T_fe, graph 0 to T_fe, graph 1 nohead dt 3 lc rgb "gray40"
-set label "FE period 0.2552 s" at T_fe, graph 0.06 offset 0.5,0 tc rgb "gray30"
-plot tip10 using 1:2 every ::0 with lines lw 1.5 lc rgb "#1f77b4" title "H/l0 = 10 (T = 0.2596 s)", \
-     tip20 using 1:2 with lines lw 1.5 dt 2 lc rgb "#d62728" title "H/l0 = 20 (T = 0.2553 s)"
+set arrow from 2*T_fe, graph 0 to 2*T_fe, graph 1 nohead dt 3 lc rgb "gray40"
+set label "T_{FE} = 0.2552 s" at T_fe, graph 0.06 offset 0.5,0 tc rgb "gray30"
+set label "2 T_{FE}" at 2*T_fe, graph 0.06 offset 0.5,0 tc rgb "gray30"
+plot tip10 using 1:2 with lines lw 1.5 lc rgb "#1f77b4" title "H/l0 = 10 (T = 0.2614 s)", \
+     tip20 using 1:2 with lines lw 1.5 dt 2 lc rgb "#d62728" title "H/l0 = 20 (T = 0.2571 s)"

@@ -9,13 +9,13 @@
 namespace mps {
 
 struct ContactLaw {
-  double distance = 0.0;   // contact distance d_c: particles closer than this repel
-  double stiffness = 0.0;  // k_n, force per overlap (per unit thickness in 2D)
-  double damping = 0.0;    // gamma_n = 2 zeta sqrt(m_eff k_n), force per normal speed
-  double friction = 0.0;   // Coulomb coefficient
-  double slip_speed = 1.0; // regularisation of Coulomb friction below this sliding speed
-  double bond_force = 0.0; // peak cohesive force of a bonded pair (0: no adhesion)
-  double bond_range = 0.0; // separation beyond d_c over which the cohesion softens to zero
+  double distance = 0.0;    // contact distance d_c: particles closer than this repel
+  double stiffness = 0.0;   // k_n, force per overlap (per unit thickness in 2D)
+  double damping = 0.0;     // gamma_n = 2 zeta sqrt(m_eff k_n), force per normal speed
+  double friction = 0.0;    // Coulomb coefficient
+  double slip_speed = 1.0;  // regularisation of Coulomb friction below this sliding speed
+  double bond_force = 0.0;  // peak cohesive force of a bonded pair (0: no adhesion)
+  double bond_range = 0.0;  // separation beyond d_c over which the cohesion softens to zero
   double bond_strain = 0.0; // equivalent plastic strain at which an interface pair bonds
 };
 

@@ -10,15 +10,24 @@ enum class Kinematics { plane_stress, plane_strain, three_d };
 inline const char *kinematics_name(Kinematics k)
 {
   switch (k) {
-  case Kinematics::plane_stress: return "plane_stress";
-  case Kinematics::plane_strain: return "plane_strain";
-  default: return "3d";
+  case Kinematics::plane_stress:
+    return "plane_stress";
+  case Kinematics::plane_strain:
+    return "plane_strain";
+  default:
+    return "3d";
   }
 }
 
 // Dimension of the constitutive law: plane stress is a 2D law, plane strain embeds in 3D.
-inline int law_dimension(Kinematics k) { return k == Kinematics::plane_stress ? 2 : 3; }
-inline int space_dimension(Kinematics k) { return k == Kinematics::three_d ? 3 : 2; }
+inline int law_dimension(Kinematics k)
+{
+  return k == Kinematics::plane_stress ? 2 : 3;
+}
+inline int space_dimension(Kinematics k)
+{
+  return k == Kinematics::three_d ? 3 : 2;
+}
 
 struct ElasticConstants {
   double lambda; // first Lame constant of the law in force (plane-stress lambda* in plane stress)

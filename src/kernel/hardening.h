@@ -62,8 +62,7 @@ struct JohnsonCookHardening {
   }
   // flow stress at alpha_n + da reached in time dt (rate da / dt) and d sigma_y / d da,
   // including the rate term's derivative C / da above rate0
-  void eval_increment(double alpha_n, double da, double dt, double T, double &sy,
-                      double &dsy) const
+  void eval_increment(double alpha_n, double da, double dt, double T, double &sy, double &dsy) const
   {
     const double rate = dt > 0.0 ? da / dt : 0.0;
     eval(alpha_n + da, rate, T, sy, dsy);

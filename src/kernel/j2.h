@@ -21,10 +21,10 @@ struct J2State {
 };
 
 struct J2Result {
-  Mat<3> tau;      // Kirchhoff stress
-  double energy;   // elastic strain energy per unit reference volume
-  double dalpha;   // increment of equivalent plastic strain
-  double sigma_y;  // flow stress at the end of the step (0 if elastic)
+  Mat<3> tau;     // Kirchhoff stress
+  double energy;  // elastic strain energy per unit reference volume
+  double dalpha;  // increment of equivalent plastic strain
+  double sigma_y; // flow stress at the end of the step (0 if elastic)
 };
 
 // Solve q_trial - h dalpha - sigma_y(dalpha) = 0 for dalpha >= 0 by Newton's method,
@@ -75,8 +75,7 @@ inline bool j2_update(const Mat<3> &F, double bulk, double mu, const Flow &flow,
   const double lnJ = eps[0] + eps[1] + eps[2];
   double dev[3];
   for (int a = 0; a < 3; ++a) dev[a] = 2.0 * mu * (eps[a] - lnJ / 3.0);
-  const double q_trial =
-      std::sqrt(1.5 * (dev[0] * dev[0] + dev[1] * dev[1] + dev[2] * dev[2]));
+  const double q_trial = std::sqrt(1.5 * (dev[0] * dev[0] + dev[1] * dev[1] + dev[2] * dev[2]));
 
   double sy0, dsy0;
   flow(0.0, sy0, dsy0);
@@ -104,8 +103,8 @@ inline bool j2_update(const Mat<3> &F, double bulk, double mu, const Flow &flow,
   double t[3];
   for (int a = 0; a < 3; ++a) t[a] = bulk * lnJ + dev[a];
   out.tau = spectral_compose(V, t);
-  out.energy = 0.5 * bulk * lnJ * lnJ +
-      (dev[0] * dev[0] + dev[1] * dev[1] + dev[2] * dev[2]) / (4.0 * mu);
+  out.energy =
+      0.5 * bulk * lnJ * lnJ + (dev[0] * dev[0] + dev[1] * dev[1] + dev[2] * dev[2]) / (4.0 * mu);
   return true;
 }
 

@@ -43,14 +43,14 @@ struct Material {
 };
 
 class MaterialFileError : public std::runtime_error {
-public:
-  MaterialFileError(const std::string &file, int line, const std::string &msg) :
-      std::runtime_error(file + ":" + std::to_string(line) + ": " + msg), line_(line)
+ public:
+  MaterialFileError(const std::string &file, int line, const std::string &msg)
+      : std::runtime_error(file + ":" + std::to_string(line) + ": " + msg), line_(line)
   {
   }
   int line() const { return line_; }
 
-private:
+ private:
   int line_;
 };
 

@@ -93,13 +93,16 @@ template <int D> inline double contract(const Mat<D> &A, const Mat<D> &B)
   return s;
 }
 
-inline double determinant(const Mat<2> &A) { return A.a[0][0] * A.a[1][1] - A.a[0][1] * A.a[1][0]; }
+inline double determinant(const Mat<2> &A)
+{
+  return A.a[0][0] * A.a[1][1] - A.a[0][1] * A.a[1][0];
+}
 
 inline double determinant(const Mat<3> &A)
 {
   return A.a[0][0] * (A.a[1][1] * A.a[2][2] - A.a[1][2] * A.a[2][1]) -
-      A.a[0][1] * (A.a[1][0] * A.a[2][2] - A.a[1][2] * A.a[2][0]) +
-      A.a[0][2] * (A.a[1][0] * A.a[2][1] - A.a[1][1] * A.a[2][0]);
+         A.a[0][1] * (A.a[1][0] * A.a[2][2] - A.a[1][2] * A.a[2][0]) +
+         A.a[0][2] * (A.a[1][0] * A.a[2][1] - A.a[1][1] * A.a[2][0]);
 }
 
 // Inverse by the adjugate; returns false (and leaves inv untouched) when |det| <= tiny * scale,
@@ -164,7 +167,13 @@ inline Mat<3> embed(const Mat<2> &A, double zz)
 namespace mps {
 
 // Identities for D = 3 (and for 2D in-plane blocks), so dimension-generic code can call both.
-inline Mat<3> embed(const Mat<3> &A, double) { return A; }
-inline Mat<2> in_plane(const Mat<2> &A) { return A; }
+inline Mat<3> embed(const Mat<3> &A, double)
+{
+  return A;
+}
+inline Mat<2> in_plane(const Mat<2> &A)
+{
+  return A;
+}
 
 } // namespace mps

@@ -14,7 +14,7 @@ inline void symmetric_eigen(const Mat<3> &A, double lambda[3], Mat<3> &V)
   Mat<3> a = A;
   V = Mat<3>::identity();
   const double scale = std::fabs(a.a[0][0]) + std::fabs(a.a[1][1]) + std::fabs(a.a[2][2]) +
-      std::fabs(a.a[0][1]) + std::fabs(a.a[0][2]) + std::fabs(a.a[1][2]);
+                       std::fabs(a.a[0][1]) + std::fabs(a.a[0][2]) + std::fabs(a.a[1][2]);
   for (int sweep = 0; sweep < 50; ++sweep) {
     const double off = std::fabs(a.a[0][1]) + std::fabs(a.a[0][2]) + std::fabs(a.a[1][2]);
     if (off <= 1e-18 * scale) break;
@@ -23,7 +23,8 @@ inline void symmetric_eigen(const Mat<3> &A, double lambda[3], Mat<3> &V)
         const double apq = a.a[p][q];
         if (std::fabs(apq) <= 1e-300) continue;
         const double theta = 0.5 * (a.a[q][q] - a.a[p][p]) / apq;
-        const double t = (theta >= 0 ? 1.0 : -1.0) / (std::fabs(theta) + std::sqrt(theta * theta + 1.0));
+        const double t =
+            (theta >= 0 ? 1.0 : -1.0) / (std::fabs(theta) + std::sqrt(theta * theta + 1.0));
         const double c = 1.0 / std::sqrt(t * t + 1.0), s = t * c;
         for (int k = 0; k < 3; ++k) { // A <- A J (columns p, q)
           const double akp = a.a[k][p], akq = a.a[k][q];

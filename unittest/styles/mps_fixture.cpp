@@ -25,8 +25,8 @@ Lame copper_lame(const std::string &kinematics)
 {
   const double mu = E_CU / (2.0 * (1.0 + NU_CU));
   const double lambda = kinematics == "plane_stress"
-      ? NU_CU * E_CU / ((1.0 + NU_CU) * (1.0 - NU_CU))
-      : NU_CU * E_CU / ((1.0 + NU_CU) * (1.0 - 2.0 * NU_CU));
+                            ? NU_CU * E_CU / ((1.0 + NU_CU) * (1.0 - NU_CU))
+                            : NU_CU * E_CU / ((1.0 + NU_CU) * (1.0 - 2.0 * NU_CU));
   return {lambda, mu};
 }
 
@@ -50,7 +50,8 @@ std::string temp_path(const std::string &stem)
   long pid = static_cast<long>(getpid());
   MPI_Bcast(&pid, 1, MPI_LONG, 0, MPI_COMM_WORLD);
   const auto dir = std::filesystem::temp_directory_path();
-  return (dir / ("mps_styles_" + std::to_string(pid) + "_" + std::to_string(counter++) + "_" + stem))
+  return (dir /
+          ("mps_styles_" + std::to_string(pid) + "_" + std::to_string(counter++) + "_" + stem))
       .string();
 }
 
@@ -82,7 +83,10 @@ void remove_file(const std::string &path)
   if (rank() == 0) std::remove(path.c_str());
 }
 
-Mat3 identity() { return {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}}; }
+Mat3 identity()
+{
+  return {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}};
+}
 
 Mat3 multiply(const Mat3 &A, const Mat3 &B)
 {
@@ -109,7 +113,10 @@ Vec3 apply(const Mat3 &A, const Vec3 &x)
   return y;
 }
 
-double norm(const Vec3 &v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+double norm(const Vec3 &v)
+{
+  return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+}
 
 double max_norm(const std::vector<Vec3> &v)
 {
@@ -139,8 +146,8 @@ std::string num(double v)
 void MPSStyleTest::open(const std::string &logfile)
 {
   close();
-  LAMMPS::argv args = {"test_mps_styles", "-log", logfile, "-echo", "none", "-screen", "none",
-                       "-nocite"};
+  LAMMPS::argv args = {"test_mps_styles", "-log", logfile,  "-echo", "none",
+                       "-screen",         "none", "-nocite"};
   lmp = new LAMMPS(args, MPI_COMM_WORLD);
 }
 
@@ -150,16 +157,25 @@ void MPSStyleTest::close()
   lmp = nullptr;
 }
 
-void MPSStyleTest::command(const std::string &line) { lmp->input->one(line); }
+void MPSStyleTest::command(const std::string &line)
+{
+  lmp->input->one(line);
+}
 
 void MPSStyleTest::commands(const std::vector<std::string> &lines)
 {
   for (const auto &line : lines) command(line);
 }
 
-void MPSStyleTest::load_plugin() { command("plugin load " MPS_PLUGIN_PATH); }
+void MPSStyleTest::load_plugin()
+{
+  command("plugin load " MPS_PLUGIN_PATH);
+}
 
-std::string MPSStyleTest::copper() { return MPS_POTENTIALS_DIR "/copper.mps Cu_OFHC"; }
+std::string MPSStyleTest::copper()
+{
+  return MPS_POTENTIALS_DIR "/copper.mps Cu_OFHC";
+}
 
 // The block is read from a data file with IDs in lattice order (x fastest), so that the IDs,
 // and with them the order of every family sum, do not depend on the domain decomposition.
@@ -182,8 +198,8 @@ void MPSStyleTest::make_block(int dim, int nx, int ny, int nz, const std::string
   for (int k = 0; k < mz; k++)
     for (int j = 0; j < my; j++)
       for (int i = 0; i < mx; i++)
-        text += std::to_string(++id) + " 1 " + num(i * L0) + " " + num(j * L0) + " " +
-            num(k * L0) + "\n";
+        text += std::to_string(++id) + " 1 " + num(i * L0) + " " + num(j * L0) + " " + num(k * L0) +
+                "\n";
   const std::string data = temp_path("block.data");
   write_text_file(data, text);
   commands({"units " + units, "dimension " + std::to_string(dim), "boundary " + boundary,
@@ -209,13 +225,25 @@ void MPSStyleTest::set_pair(const std::string &args)
   command("pair_coeff * * " + copper());
 }
 
-int MPSStyleTest::dimension() const { return lmp->domain->dimension; }
+int MPSStyleTest::dimension() const
+{
+  return lmp->domain->dimension;
+}
 
-bigint MPSStyleTest::natoms() const { return lmp->atom->natoms; }
+bigint MPSStyleTest::natoms() const
+{
+  return lmp->atom->natoms;
+}
 
-double MPSStyleTest::force_scale() const { return E_CU * std::pow(L0, dimension() - 1); }
+double MPSStyleTest::force_scale() const
+{
+  return E_CU * std::pow(L0, dimension() - 1);
+}
 
-double MPSStyleTest::energy_scale() const { return E_CU * std::pow(L0, dimension()); }
+double MPSStyleTest::energy_scale() const
+{
+  return E_CU * std::pow(L0, dimension());
+}
 
 // Gather ncol values per atom, by ID, onto every rank.
 template <typename Get> static std::vector<double> gather(LAMMPS *lmp, int ncol, Get get)

@@ -77,7 +77,7 @@ class MPSStyleTest : public ::testing::Test {
 
   int dimension() const;
   LAMMPS_NS::bigint natoms() const;
-  double force_scale() const; // E l0^(d-1): the force of a unit strain on one particle
+  double force_scale() const;  // E l0^(d-1): the force of a unit strain on one particle
   double energy_scale() const; // E V: the energy of a unit strain in one particle
 
   // Per-atom data indexed by atom ID - 1, identical on every rank.
@@ -109,7 +109,7 @@ class MPSStyleTest : public ::testing::Test {
       thrown_ = true;                                                                              \
       mesg_ = e_.what();                                                                           \
     }                                                                                              \
-    EXPECT_TRUE(thrown_) << "no error raised, expected one matching: " << (regex);                \
+    EXPECT_TRUE(thrown_) << "no error raised, expected one matching: " << (regex);                 \
     if (thrown_) {                                                                                 \
       EXPECT_THAT(mesg_, ::testing::ContainsRegex(regex));                                         \
     }                                                                                              \

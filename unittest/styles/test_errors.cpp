@@ -213,8 +213,7 @@ TEST_F(MPSDeckErrors, ComputeStrainNeedsTheTensorPairStyle)
   EXPECT_LAMMPS_ERROR("Unknown compute mps/strain keyword 'stresses'",
                       command("compute strain all mps/strain stresses"));
   command("compute strain all mps/strain");
-  EXPECT_LAMMPS_ERROR("compute mps/strain requires pair_style mps/elastoplastic",
-                      command("run 0"));
+  EXPECT_LAMMPS_ERROR("compute mps/strain requires pair_style mps/elastoplastic", command("run 0"));
   set_pair("pairwise plane_strain");
   EXPECT_LAMMPS_ERROR("compute mps/strain needs the tensor formulation", command("run 0"));
 }
@@ -233,20 +232,51 @@ TEST_F(MPSDeckErrors, InvertedParticles)
 ------------------------------------------------------------------------- */
 
 namespace {
-class MPSCollectiveErrors : public MPSDeckErrors {};
+class MPSCollectiveErrors : public MPSDeckErrors {
+ protected:
+  // A 9 x 7 block and, 20 spacings away from it (far beyond re), more atoms at the given lattice
+  // coordinates, which only one rank owns. Their IDs follow the block's: 64, 65, ...
+  void block_and_outliers(const std::vector<std::string> &sites)
+  {
+    commands({"units si", "dimension 2", "boundary s s p", "atom_style atomic",
+              "atom_modify map array", "lattice sq " + num(L0),
+              "region box block 0 30 0 6 -0.5 0.5", "region block block 0 8 0 6 -0.5 0.5",
+              "create_box 1 box", "create_atoms 1 region block"});
+    for (const auto &site : sites) command("create_atoms 1 single " + site + " 0");
+    command("mass 1 " + num(RHO_CU * L0 * L0));
+    ASSERT_EQ(natoms(), 9 * 7 + static_cast<int>(sites.size()));
+  }
+};
 } // namespace
 
 TEST_F(MPSCollectiveErrors, IsolatedAtomHasNoFamily)
 {
-  // a 9 x 7 block and, 20 spacings away from it (far beyond re = 3 spacings), one more atom that
-  // only one rank owns
-  commands({"units si", "dimension 2", "boundary s s p", "atom_style atomic",
-            "atom_modify map array", "lattice sq " + num(L0),
-            "region box block 0 30 0 6 -0.5 0.5", "region block block 0 8 0 6 -0.5 0.5",
-            "create_box 1 box", "create_atoms 1 region block", "create_atoms 1 single 28 3 0",
-            "mass 1 " + num(RHO_CU * L0 * L0)});
-  ASSERT_EQ(natoms(), 9 * 7 + 1);
-  set_pair("tensor plane_strain");
+  block_and_outliers({"28 3"});
+  set_pair("tensor plane_strain re 3.0");
   EXPECT_LAMMPS_ERROR("Atom 64 has no family: no particle of its body lies within re",
                       command("run 0"));
+}
+
+TEST_F(MPSCollectiveErrors, DegenerateFamily)
+{
+  block_and_outliers({"28 3", "29 3"}); // each the other's only partner
+  set_pair("tensor plane_strain re 3.0");
+  EXPECT_LAMMPS_ERROR("Atom 6[45] has a degenerate family \\(1 partners do not span 2 "
+                      "dimensions\\)",
+                      command("run 0"));
+}
+
+TEST_F(MPSCollectiveErrors, InvertedParticlesOnOneRank)
+{
+  // the left end of a 17 x 7 block mirrored about x = 0 (det F = -1 there): its bonds to the
+  // rest are longer than break * re and drop, so only the rank owning x < 0 sees an inverted
+  // particle
+  command("processors " + std::to_string(nprocs()) + " 1 1");
+  make_2d_block(16, 6);
+  set_pair("tensor plane_strain re 3.0");
+  command("run 0");
+  double **x = lmp->atom->x;
+  for (int i = 0; i < lmp->atom->nlocal; i++)
+    if (x[i][0] < 3.5 * L0) x[i][0] = -x[i][0];
+  EXPECT_LAMMPS_ERROR("Step 0: atom [0-9]+ is inverted \\(det F = -1 <= 0\\)", command("run 0"));
 }

@@ -18,16 +18,19 @@ struct Case {
   int dim;
 };
 
-void PrintTo(const Case &c, std::ostream *os) { *os << c.form << " " << c.kin; }
+void PrintTo(const Case &c, std::ostream *os)
+{
+  *os << c.form << " " << c.kin;
+}
 
 std::string case_name(const ::testing::TestParamInfo<Case> &info)
 {
   return std::string(info.param.form) + "_" + info.param.kin;
 }
 
-const Case all_cases[] = {{"tensor", "plane_strain", 2},  {"pairwise", "plane_strain", 2},
-                          {"tensor", "plane_stress", 2},  {"pairwise", "plane_stress", 2},
-                          {"tensor", "3d", 3},            {"pairwise", "3d", 3}};
+const Case all_cases[] = {{"tensor", "plane_strain", 2}, {"pairwise", "plane_strain", 2},
+                          {"tensor", "plane_stress", 2}, {"pairwise", "plane_stress", 2},
+                          {"tensor", "3d", 3},           {"pairwise", "3d", 3}};
 
 class MPSPhysics : public MPSStyleTest, public ::testing::WithParamInterface<Case> {
  protected:
@@ -39,7 +42,7 @@ class MPSPhysics : public MPSStyleTest, public ::testing::WithParamInterface<Cas
 
   bool tensor() const { return std::string(GetParam().form) == "tensor"; }
 
-  // The small block of the case: 12 x 8 (2D) or 6 x 6 x 6 (3D).
+  // The small block of the case: 12 x 8 (2D) or 6 x 6 x 6 (3D) spacings.
   void make_case_block()
   {
     if (GetParam().dim == 2)
@@ -144,11 +147,9 @@ TEST_P(MPSPhysics, AffineDeformation)
   command("run 0");
   const auto x = positions();
   const auto f = forces();
-  for (size_t i = 0; i < x.size(); i++)
-    ASSERT_LT(norm(Vec3{x[i][0] - apply(G, x0[i])[0], x[i][1] - apply(G, x0[i])[1],
-                        x[i][2] - apply(G, x0[i])[2]}),
-              1e-15)
-        << "atom " << i + 1 << " was not moved";
+  std::vector<Vec3> mapped;
+  for (const auto &p : x0) mapped.push_back(apply(G, p));
+  ASSERT_LT(max_abs_difference(x, mapped), 1e-15) << "the atoms were not moved";
 
   const double fmax = max_norm(f);
   EXPECT_GT(fmax, 1e-5 * force_scale()) << "the surface carries no force";
@@ -219,15 +220,16 @@ TEST_P(MPSPhysics, NewtonPairOnOffIdentical)
     command(pass == 0 ? "newton on" : "newton off");
     make_case_block();
     set_case_pair();
-    commands({"velocity all create 2e19 4928459 loop geom", "fix nve all nve",
-              "timestep 2e-8", "run 50"});
+    commands({"velocity all create 2e19 4928459 loop geom", "fix nve all nve", "timestep 2e-8",
+              "run 50"});
     f[pass] = forces();
     x[pass] = positions();
   }
   const double scale = max_norm(f[0]);
   EXPECT_GT(scale, 0.0);
-  EXPECT_LE(max_abs_difference(f[0], f[1]), 1e-14 * scale);
-  EXPECT_LE(max_abs_difference(x[0], x[1]), 1e-14 * 12 * L0);
+  // no force is scattered to ghosts, so the sums are the same: bitwise identical
+  EXPECT_EQ(max_abs_difference(f[0], f[1]), 0.0);
+  EXPECT_EQ(max_abs_difference(x[0], x[1]), 0.0);
 }
 
 // The forces do not depend on the domain decomposition: the same run on two processor grids.
@@ -250,8 +252,8 @@ TEST_P(MPSPhysics, DecompositionIndependent)
               "variable vy atom 0.1*sin(23456.9*x+34567.3*y+12345.1*z)",
               "variable vz atom 0.1*sin(34567.1*x+12345.3*y+23456.7*z)",
               dim == 2 ? "velocity all set v_vx v_vy NULL" : "velocity all set v_vx v_vy v_vz",
-              "fix nve all nve", "timestep 2e-8",
-              "neighbor 1e-4 bin", "neigh_modify every 5 delay 0 check no", "run 60"});
+              "fix nve all nve", "timestep 2e-8", "neighbor 1e-4 bin",
+              "neigh_modify every 5 delay 0 check no", "run 60"});
     x[pass] = positions();
   }
   EXPECT_EQ(max_abs_difference(x[0], x[1]), 0.0);

@@ -8,7 +8,6 @@
 using namespace mpstest;
 using ::testing::ContainsRegex;
 using ::testing::HasSubstr;
-using ::testing::Not;
 
 namespace {
 
@@ -30,7 +29,10 @@ class MPSRestart : public MPSStyleTest, public ::testing::WithParamInterface<con
   std::string restart = temp_path("mps.restart");
 };
 
-std::string form_name(const ::testing::TestParamInfo<const char *> &info) { return info.param; }
+std::string form_name(const ::testing::TestParamInfo<const char *> &info)
+{
+  return info.param;
+}
 
 } // namespace
 
@@ -80,7 +82,10 @@ struct LogCase {
   int dim;
 };
 
-void PrintTo(const LogCase &c, std::ostream *os) { *os << c.form << " " << c.kin; }
+void PrintTo(const LogCase &c, std::ostream *os)
+{
+  *os << c.form << " " << c.kin;
+}
 
 class MPSLog : public MPSStyleTest, public ::testing::WithParamInterface<LogCase> {
  protected:
@@ -203,8 +208,7 @@ TEST_F(MPSRedefinition, SwitchingTheFormulation)
     const std::string args = " plane_strain re 3.0";
     const auto expect = deformed_forces(to + args, "");
     const auto got = deformed_forces(from + args, to + args);
-    EXPECT_LE(max_abs_difference(expect, got), 1e-12 * max_norm(expect))
-        << from << " -> " << to;
+    EXPECT_LE(max_abs_difference(expect, got), 1e-12 * max_norm(expect)) << from << " -> " << to;
   }
 }
 
@@ -226,9 +230,9 @@ TEST_F(MPSRedefinition, ReissuedPairStyleResetsTheDefaults)
   const std::string plain = log_of({style, coeff, "run 0"});
   const double re_default = law_value(plain, "re");
   ASSERT_GT(re_default, L0);
-  const std::string text = log_of({style + " re/length " + num(re_default + 0.5 * L0) +
-                                       " weight cubic hourglass 0.1 break 2.0",
-                                   style, coeff, "run 0"});
+  const std::string text = log_of(
+      {style + " re/length " + num(re_default + 0.5 * L0) + " weight cubic hourglass 0.1 break 2.0",
+       style, coeff, "run 0"});
   remove_file(logfile);
   EXPECT_NEAR(law_value(text, "re"), re_default, 1e-5 * L0)
       << "re of the first pair_style command kept";
