@@ -48,6 +48,10 @@ PairMPSElastoplastic::PairMPSElastoplastic(LAMMPS *lmp)
 {
   single_enable = 0;
   restartinfo = 0;
+  // compute pair mps/elastoplastic: [1] touching contact pairs, [2] bonded contact pairs
+  nextra = 2;
+  pvector = new double[nextra];
+  pvector[0] = pvector[1] = 0.0;
   one_coeff = 0;
   manybody_flag = 1;
   centroidstressflag = CENTROID_NOTAVAIL;
@@ -56,6 +60,7 @@ PairMPSElastoplastic::PairMPSElastoplastic(LAMMPS *lmp)
 PairMPSElastoplastic::~PairMPSElastoplastic()
 {
   if (copymode) return;
+  delete[] pvector;
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -787,6 +792,7 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
   }
 #undef MPS_DISPATCH
 
+  pvector[0] = pvector[1] = 0.0;
   if (have_contact) {
     if (contact_adhesion) {
       for (int i = 0; i < atom->nlocal; i++) coef[i][ncoef] = plastic->trial[i][6];
@@ -881,6 +887,9 @@ template <int D, bool EFLAG, bool VFLAG> void PairMPSElastoplastic::compute_cont
         error->one(FLERR, "Step {}: atoms {} and {} of different bodies coincide",
                    update->ntimestep, atom->tag[i], atom->tag[j]);
       const double amax = contact_adhesion ? MAX(coef[i][ncoef], coef[j][ncoef]) : 0.0;
+      // each pair is seen from both ends: count halves
+      if (r < law.distance) pvector[0] += 0.5;
+      if (law.bond_force > 0.0 && amax >= law.bond_strain) pvector[1] += 0.5;
       double fij[D], e;
       mps::contact_force<D>(law, dx, dv, r, amax, fij, e);
       for (int a = 0; a < D; a++) fi[a] += fij[a];

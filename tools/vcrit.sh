@@ -4,7 +4,7 @@
 # the paper's eq. 7 (Schmidt et al. 2006) from the material file beside it:
 #   V_crit = sqrt(F1 4 sigma_TS (1 - (T_i - T_R)/(T_m - T_R)) / rho + F2 c_p (T_m - T_i)),
 #   F1 = 1.2, F2 = 0.3, T_i = T_R = the material's reference temperature (the deck's state).
-# Usage: tools/vcrit.sh [--case ti_ti|cu_steel] [--lo 100] [--hi 1000] [--tol 25]
+# Usage: tools/vcrit.sh [--case ti_ti|cu_cu|cu_steel] [--lo 100] [--hi 1000] [--tol 25]
 #                       [--lmp PATH] [--plugin PATH] [-- extra lmp -var pairs]
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -28,7 +28,7 @@ done
 [ -x "$lmp" ] || { echo "vcrit: no lmp (build first, or --lmp PATH)" >&2; exit 2; }
 case $case in
   ti_ti) pfile=titanium.mps pmat=Ti_grade2 ;;
-  cu_steel) pfile=copper.mps pmat=Cu_OFHC ;;
+  cu_cu | cu_steel) pfile=copper.mps pmat=Cu_OFHC ;;
   *) echo "vcrit: unknown case $case" >&2; exit 2 ;;
 esac
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
@@ -53,7 +53,7 @@ outcome() { # speed -> rebounded|adhered
   (cd "$d" && "$lmp" -in "$here/examples/coldspray/in.coldspray" -var src "$here/examples/coldspray" \
      -var plugin "$plugin" -var case "$case" -var v "$v" "${extra[@]}" -log log.lammps \
      -screen none </dev/null) || { echo "error"; return; }
-  sed -n 's/^MPS coldspray .*: \(rebounded\|adhered\) .*/\1/p' "$d/log.lammps"
+  sed -n 's/^MPS coldspray [^:]*: \(rebounded\|adhered\) (.*/\1/p' "$d/log.lammps"
 }
 
 printf '%8s  %s\n' "v (m/s)" outcome

@@ -39,6 +39,9 @@ STYLES=(
   "peri_eps     | peri/eps                 | 5.63 / 18.8 / 4442 / 1.97 |"
   "tlsph_linear | smd/tlsph linear elastic | 8.95 / 29.9 / 3837 / 1.96 |"
   "tlsph_jc     | smd/tlsph Johnson-Cook   | 9.23 / 30.8 / 3851 / 1.98 |"
+  "mps_tensor   | mps tensor elastic       | target 0.9 / 3.0 / <1024 / 1.9 |"
+  "mps_tensor_jc | mps tensor J2 Johnson-Cook | target +30% over elastic |"
+  "mps_pairwise | mps pairwise elastic     | - |"
 )
 
 HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -276,7 +279,8 @@ table() {
   table
   echo
   echo "Loop times (s) of the 1-rank runs, then of the 2-rank run; in brackets the"
-  echo "cores that other processes used meanwhile (runs above $MAX_OTHERS were repeated):"
+  echo "cores that other processes used meanwhile (limit $MAX_OTHERS; a run above it was"
+  echo "repeated up to $RETRIES times and the least disturbed try kept):"
   echo
   for name in "${NAMES[@]}"; do
     [ -z "${FAILED[$name]:-}" ] && echo "- ${LABEL[$name]}: ${RAW[$name]}"

@@ -1,12 +1,9 @@
 # Tests of the LAMMPS styles of the plugin: LAMMPS instances created in-process, the plugin
 # loaded with `plugin load`, decks issued command by command. One executable, run serially
-# (one ctest test per GoogleTest test, label "styles") and as a whole under mpirun with 2 and 4
-# ranks (styles.mpi.np2, styles.mpi.np4).
-#
-# Tests of the suite MPSCollectiveErrors raise an error on one rank only (the rank owning a
-# particular atom); the others must raise it too and not hang in the next collective call. Under
-# MPI they run in their own ctest tests (styles.mpi.np2.collective_errors, ...), so that a hang
-# (ended by the TIMEOUT) shows up there and does not take the other tests down with it.
+# (one ctest test per GoogleTest test, label "styles") and under mpirun with 2 and 4 ranks (one
+# ctest test per test suite and rank count, labels "styles;mpi": styles.mpi.np2.MPSPhysics, ...),
+# so that a crash or a hang (ended by the TIMEOUT) takes down one suite only. Errors must be
+# raised on every rank: MPSCollectiveErrors has the errors that one rank finds on its own atoms.
 
 add_executable(test_mps_styles
   main.cpp
@@ -33,7 +30,9 @@ gtest_discover_tests(test_mps_styles
   DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS styles TIMEOUT 120)
 
-set(MPS_COLLECTIVE_SUITE "MPSCollectiveErrors.*")
+# Every suite of the executable; styles.mpi.npN.others runs any suite missing from this list.
+set(MPS_STYLE_SUITES MPSPlugin MPSDeckErrors MPSCollectiveErrors MPSRedefinition MPSPhysics
+    MPSTensorPhysics MPSPlanarPhysics MPSRestart MPSLog)
 foreach(np 2 4)
   set(extra)
   if(np GREATER 2)
@@ -41,9 +40,16 @@ foreach(np 2 4)
   endif()
   set(run ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} ${extra} ${MPIEXEC_PREFLAGS}
       $<TARGET_FILE:test_mps_styles> ${MPIEXEC_POSTFLAGS})
-  add_test(NAME styles.mpi.np${np} COMMAND ${run} --gtest_filter=-${MPS_COLLECTIVE_SUITE})
-  add_test(NAME styles.mpi.np${np}.collective_errors
-           COMMAND ${run} --gtest_filter=${MPS_COLLECTIVE_SUITE})
-  set_tests_properties(styles.mpi.np${np} styles.mpi.np${np}.collective_errors PROPERTIES
+  set(names)
+  set(filters)
+  foreach(suite IN LISTS MPS_STYLE_SUITES)
+    # parameterised suites are named Prefix/Suite
+    add_test(NAME styles.mpi.np${np}.${suite} COMMAND ${run} --gtest_filter=*${suite}.*)
+    list(APPEND names styles.mpi.np${np}.${suite})
+    list(APPEND filters "*${suite}.*")
+  endforeach()
+  list(JOIN filters ":" listed)
+  add_test(NAME styles.mpi.np${np}.others COMMAND ${run} --gtest_filter=-${listed})
+  set_tests_properties(${names} styles.mpi.np${np}.others PROPERTIES
     LABELS "styles;mpi" TIMEOUT 120 PROCESSORS ${np} ENVIRONMENT "${MPS_MPI_ENV}")
 endforeach()
