@@ -46,11 +46,12 @@ foreach(mode P S)
                     VARS "mode=${mode};form=pairwise;lat=hex" CHECK_LOG "MPS CHECK PASS"
                     LABELS validation)
 endforeach()
-# Oscillating plate: H/l0 = 5, 10, 20 (bounds 5% at 10, 3% at 20, error falling with l0), and
+# Oscillating plate: H/l0 = 5, 10, 20 over 5 periods each (bounds 5% at 10, 3% at 20, error
+# falling with l0), and
 # the total-energy drift over 10 periods at H/l0 = 10 (bound 0.5%).
 mps_add_deck_test(NAME validation.plate.convergence DECK ${elastic}/in.plate_convergence NP 2
                   VARS "${tool}" CHECK_LOG "MPS CHECK PASS plate convergence"
-                  LABELS validation TIMEOUT 1200)
+                  LABELS validation TIMEOUT 3000)
 mps_add_deck_test(NAME validation.plate.energy_10_periods DECK ${elastic}/in.plate NP 2
                   VARS "${tool};res=10;periods=10" CHECK_LOG "MPS CHECK PASS plate energy"
                   LABELS validation TIMEOUT 1200)
