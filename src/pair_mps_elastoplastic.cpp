@@ -25,6 +25,7 @@
 #include "update.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -430,7 +431,8 @@ void PairMPSElastoplastic::init_style()
   ncoef = form == Formulation::tensor ? dim * dim + 1 : (plastic ? 4 : 2);
   comm_count = form == Formulation::tensor ? ncoef : 2;
   comm_forward = comm_count;
-  nmax_atom = 0; // coef may need more columns: reallocate per-atom arrays
+  nmax_atom = 0;      // coef may need more columns: reallocate per-atom arrays
+  cache_capacity = 0; // and the family cache (|X| is cached for pairwise only)
   print_laws();
 }
 
@@ -582,10 +584,27 @@ void PairMPSElastoplastic::build_families()
     const double re = re_pair[type[i]][type[j]];
     return dx * dx + dy * dy + dz * dz < re * re;
   });
+  tagint bad = 0;
   for (int i = 0; i < atom->nlocal; i++)
-    if (fixref->npartner[i] == 0)
-      error->one(FLERR, "Atom {} has no family: no particle of its body lies within re",
-                 atom->tag[i]);
+    if (fixref->npartner[i] == 0 && (bad == 0 || atom->tag[i] < bad)) bad = atom->tag[i];
+  collective_error(bad, fmt::format("Atom {} has no family: no particle of its body lies within re",
+                                    bad));
+}
+
+// Raise on every rank the error that one rank found about atom bad_tag (0: none found here):
+// the lowest offending ID wins, so the message does not depend on the decomposition, and no
+// rank is left waiting in a collective while another stops.
+void PairMPSElastoplastic::collective_error(tagint bad_tag, const std::string &message)
+{
+  int mine[2] = {bad_tag > 0 ? static_cast<int>(bad_tag) : INT_MAX, comm->me}, first[2];
+  MPI_Allreduce(mine, first, 1, MPI_2INT, MPI_MINLOC, world);
+  if (first[0] == INT_MAX) return;
+  std::string text = comm->me == first[1] ? message : std::string();
+  int len = static_cast<int>(text.size());
+  MPI_Bcast(&len, 1, MPI_INT, first[1], world);
+  text.resize(len);
+  MPI_Bcast(&text[0], len, MPI_CHAR, first[1], world);
+  error->all(FLERR, text);
 }
 
 bool PairMPSElastoplastic::needs_refresh() const
@@ -668,6 +687,8 @@ void PairMPSElastoplastic::refresh_cache()
   cache_offset[nlocal] = m;
 
   const bool periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
+  tagint bad = 0;
+  std::string message;
   for (int i = 0; i < nlocal; i++) {
     const int itype = type[i];
     Mat<3> K = Mat<3>::zero();
@@ -705,12 +726,15 @@ void PairMPSElastoplastic::refresh_cache()
       ok = mps::invert(K, A);
       if (ok) memcpy(shape_inv[i], &A.a[0][0], 9 * sizeof(double));
     }
-    if (!ok)
-      error->one(FLERR,
-                 "Atom {} has a degenerate family ({} partners do not span {} dimensions): the "
-                 "tensor formulation needs a non-degenerate neighbourhood",
-                 tag[i], cache_offset[i + 1] - cache_offset[i], dim);
+    if (!ok && (bad == 0 || tag[i] < bad)) {
+      bad = tag[i];
+      message = fmt::format("Atom {} has a degenerate family ({} partners do not span {} "
+                            "dimensions): the tensor formulation needs a non-degenerate "
+                            "neighbourhood",
+                            tag[i], cache_offset[i + 1] - cache_offset[i], dim);
+    }
   }
+  collective_error(bad, message);
   cache_stamp = 1;
 }
 
@@ -979,6 +1003,8 @@ void PairMPSElastoplastic::compute_tensor()
   const int *type = atom->type;
 
   // pass 1: deformation gradient, stress and force coefficients of the owned particles
+  tagint bad = 0;
+  std::string message;
   for (int i = 0; i < nlocal; i++) {
     const int itype = type[i];
     Mat<D> G = Mat<D>::zero();
@@ -1023,11 +1049,15 @@ void PairMPSElastoplastic::compute_tensor()
           for (int b = 0; b < D; b++) P.a[a][b] = P3.a[a][b];
       }
     }
-    if (!ok)
-      error->one(FLERR,
-                 "Step {}: atom {} is inverted (det F = {:.6g} <= 0): the time step is too large "
-                 "or the particle was crushed",
-                 update->ntimestep, atom->tag[i], mps::determinant(F));
+    if (!ok) {
+      if (bad == 0 || atom->tag[i] < bad) {
+        bad = atom->tag[i];
+        message = fmt::format("Step {}: atom {} is inverted (det F = {:.6g} <= 0): the time step "
+                              "is too large or the particle was crushed",
+                              update->ntimestep, atom->tag[i], mps::determinant(F));
+      }
+      continue;
+    }
 
     const auto c = mps::tensor_coefficients<D>(F, P, A, volume[i], hg_stiffness[i]);
     for (int a = 0; a < D; a++)
@@ -1050,6 +1080,7 @@ void PairMPSElastoplastic::compute_tensor()
     }
   }
 
+  collective_error(bad, message);
   comm->forward_comm(this);
 
   // pass 2: forces on the owned particles

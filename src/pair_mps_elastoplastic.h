@@ -133,6 +133,7 @@ class PairMPSElastoplastic : public Pair {
   int comm_first, comm_count; // the columns of coef the next forward_comm sends
 
   bool needs_refresh() const;
+  void collective_error(tagint bad_tag, const std::string &message);
   void grow_atom_arrays();
   void build_families();
   void refresh_cache();

@@ -83,11 +83,6 @@ void remove_file(const std::string &path)
   if (rank() == 0) std::remove(path.c_str());
 }
 
-Mat3 identity()
-{
-  return {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}};
-}
-
 Mat3 multiply(const Mat3 &A, const Mat3 &B)
 {
   Mat3 C{};

@@ -39,7 +39,6 @@ void write_text_file(const std::string &path, const std::string &text); // rank 
 std::string read_text_file(const std::string &path); // read on rank 0, broadcast ("" if absent)
 void remove_file(const std::string &path);
 
-Mat3 identity();
 Mat3 multiply(const Mat3 &A, const Mat3 &B);
 Mat3 transpose(const Mat3 &A);
 Vec3 apply(const Mat3 &A, const Vec3 &x);
@@ -65,6 +64,7 @@ class MPSStyleTest : public ::testing::Test {
   // copper particles with spacing L0 at (i, j, k) L0, IDs in lattice order; no pair style yet.
   void make_2d_block(int nx, int ny, const std::string &boundary = "s s p");
   void make_3d_block(int nx, int ny, int nz, const std::string &boundary = "s s s");
+  void make_block(int dim, int nx, int ny, int nz, const std::string &boundary);
   // options of the blocks made after they are set
   std::string units = "si";
   bool atom_map = true; // atom_modify map array
@@ -72,8 +72,6 @@ class MPSStyleTest : public ::testing::Test {
 
   // pair_style mps/elastoplastic <args> and pair_coeff * * with copper
   void set_pair(const std::string &args);
-
-  void make_block(int dim, int nx, int ny, int nz, const std::string &boundary);
 
   int dimension() const;
   LAMMPS_NS::bigint natoms() const;
