@@ -340,13 +340,8 @@ void PairMPSElastoplastic::init_style()
     error->all(FLERR, "Pair style mps/elastoplastic {} does not match dimension {}: use {}",
                mps::kinematics_name(kin), dim, dim == 2 ? "plane_strain or plane_stress" : "3d");
 
+  // every type has a material here: Pair::init() stops on a type without pair_coeff I I
   const int ntypes = atom->ntypes;
-  for (int i = 1; i <= ntypes; i++)
-    if (type_material[i] < 0)
-      error->all(FLERR,
-                 "Pair style mps/elastoplastic: atom type {} has no material (pair_coeff {} "
-                 "{} file material)",
-                 i, i, i);
 
   laws.clear();
   for (auto &m : materials) {
