@@ -28,12 +28,22 @@
 #include <climits>
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 #include <vector>
 
 using namespace LAMMPS_NS;
 using mps::Mat;
 
 static constexpr char FIX_ID[] = "MPS_REFERENCE";
+
+// Call body with a runtime flag turned into std::true_type or std::false_type.
+template <class Body> static void with_flag(bool flag, Body &&body)
+{
+  if (flag)
+    body(std::true_type{});
+  else
+    body(std::false_type{});
+}
 
 PairMPSElastoplastic::PairMPSElastoplastic(LAMMPS *lmp)
     : Pair(lmp), form(Formulation::tensor), kin(mps::Kinematics::three_d),
@@ -753,63 +763,28 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
   const bool vir = vflag_either != 0;
   const int dim = domain->dimension;
 
-#define MPS_DISPATCH(FN, D, ...)                                                                   \
-  if (ev) {                                                                                        \
-    if (vir) {                                                                                     \
-      if (periodic)                                                                                \
-        FN<D, true, true, true __VA_ARGS__>();                                                     \
-      else                                                                                         \
-        FN<D, true, true, false __VA_ARGS__>();                                                    \
-    } else {                                                                                       \
-      if (periodic)                                                                                \
-        FN<D, true, false, true __VA_ARGS__>();                                                    \
-      else                                                                                         \
-        FN<D, true, false, false __VA_ARGS__>();                                                   \
-    }                                                                                              \
-  } else {                                                                                         \
-    if (vir) {                                                                                     \
-      if (periodic)                                                                                \
-        FN<D, false, true, true __VA_ARGS__>();                                                    \
-      else                                                                                         \
-        FN<D, false, true, false __VA_ARGS__>();                                                   \
-    } else {                                                                                       \
-      if (periodic)                                                                                \
-        FN<D, false, false, true __VA_ARGS__>();                                                   \
-      else                                                                                         \
-        FN<D, false, false, false __VA_ARGS__>();                                                  \
-    }                                                                                              \
-  }
-
-  if (form == Formulation::tensor) {
-    if (dim == 2) {
-      if (plastic) {
-        MPS_DISPATCH(compute_tensor, 2, , true)
-      } else {
-        MPS_DISPATCH(compute_tensor, 2, , false)
-      }
-    } else {
-      if (plastic) {
-        MPS_DISPATCH(compute_tensor, 3, , true)
-      } else {
-        MPS_DISPATCH(compute_tensor, 3, , false)
-      }
-    }
-  } else {
-    if (dim == 2) {
-      if (plastic) {
-        MPS_DISPATCH(compute_pairwise, 2, , true)
-      } else {
-        MPS_DISPATCH(compute_pairwise, 2, , false)
-      }
-    } else {
-      if (plastic) {
-        MPS_DISPATCH(compute_pairwise, 3, , true)
-      } else {
-        MPS_DISPATCH(compute_pairwise, 3, , false)
-      }
-    }
-  }
-#undef MPS_DISPATCH
+  // one instantiation of the loops per combination, so a scene pays only for what it uses
+  with_flag(ev, [&](auto e) {
+    with_flag(vir, [&](auto v) {
+      with_flag(periodic, [&](auto p) {
+        with_flag(plastic != nullptr, [&](auto pl) {
+          constexpr bool E = decltype(e)::value, V = decltype(v)::value;
+          constexpr bool P = decltype(p)::value, PL = decltype(pl)::value;
+          if (form == Formulation::tensor) {
+            if (dim == 2)
+              this->template compute_tensor<2, E, V, P, PL>();
+            else
+              this->template compute_tensor<3, E, V, P, PL>();
+          } else {
+            if (dim == 2)
+              this->template compute_pairwise<2, E, V, P, PL>();
+            else
+              this->template compute_pairwise<3, E, V, P, PL>();
+          }
+        });
+      });
+    });
+  });
 
   pvector[0] = pvector[1] = 0.0;
   if (have_contact) {
@@ -821,31 +796,15 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
       comm_count = form == Formulation::tensor ? ncoef : 2;
       comm_first = 0;
     }
-    if (dim == 2) {
-      if (ev) {
-        if (vir)
-          compute_contact<2, true, true>();
+    with_flag(ev, [&](auto e) {
+      with_flag(vir, [&](auto v) {
+        constexpr bool E = decltype(e)::value, V = decltype(v)::value;
+        if (dim == 2)
+          this->template compute_contact<2, E, V>();
         else
-          compute_contact<2, true, false>();
-      } else {
-        if (vir)
-          compute_contact<2, false, true>();
-        else
-          compute_contact<2, false, false>();
-      }
-    } else {
-      if (ev) {
-        if (vir)
-          compute_contact<3, true, true>();
-        else
-          compute_contact<3, true, false>();
-      } else {
-        if (vir)
-          compute_contact<3, false, true>();
-        else
-          compute_contact<3, false, false>();
-      }
-    }
+          this->template compute_contact<3, E, V>();
+      });
+    });
   }
 }
 
