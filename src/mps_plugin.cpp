@@ -6,6 +6,7 @@
 #include "version.h"
 
 #include "compute_mps_strain.h"
+#include "fix_mps_dt.h"
 #include "fix_mps_plastic.h"
 #include "fix_mps_reference.h"
 #include "pair_mps_elastoplastic.h"
@@ -20,6 +21,11 @@ static Pair *pair_creator(LAMMPS *lmp)
 static Fix *fix_plastic_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixMPSPlastic(lmp, argc, argv);
+}
+
+static Fix *fix_dt_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixMPSDt(lmp, argc, argv);
 }
 
 static Fix *fix_reference_creator(LAMMPS *lmp, int argc, char **argv)
@@ -50,6 +56,12 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "mps/plastic";
   plugin.info = "plastic state of MPS solids";
   plugin.creator.v2 = (lammpsplugin_factory2 *)&fix_plastic_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "mps/dt";
+  plugin.info = "adaptive time step from the MPS stable estimate";
+  plugin.creator.v2 = (lammpsplugin_factory2 *)&fix_dt_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "fix";

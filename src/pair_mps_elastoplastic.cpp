@@ -10,6 +10,7 @@
 #include "kernel/j2.h"
 #include "kernel/pairwise.h"
 #include "kernel/pairwise_plasticity.h"
+#include "kernel/stable_step.h"
 #include "kernel/tensor.h"
 
 #include "atom.h"
@@ -54,7 +55,8 @@ PairMPSElastoplastic::PairMPSElastoplastic(LAMMPS *lmp)
       nupdates(0), warned_update_dt(false), have_contact(false), contact_settings(nullptr),
       contact(nullptr), contact_needs_velocity(false), contact_adhesion(false),
       contact_offset(nullptr), contact_j(nullptr), contact_capacity(0), type_material(nullptr),
-      type_body(nullptr), type_spacing(nullptr), re_pair(nullptr), fixref(nullptr),
+      type_body(nullptr), type_spacing(nullptr), local_limit{INFINITY, 1.0, 0}, limit_every(1),
+      limit_due(true), adaptive_step(false), warned_step(false), re_pair(nullptr), fixref(nullptr),
       plastic(nullptr), list_family(nullptr), nmax_cache(0), cache_offset(nullptr),
       cache_j(nullptr), cache_w(nullptr), cache_r0(nullptr), cache_capacity(0), cache_stamp(-1),
       families_fresh(false), nmax_atom(0), volume(nullptr), n0(nullptr), shape_inv(nullptr),
@@ -484,6 +486,18 @@ void PairMPSElastoplastic::init_style()
                "Pair style mps/elastoplastic {} {} cannot continue a run whose reference "
                "configuration was updated (pair_style ... update)",
                form == Formulation::pairwise ? "pairwise" : "tensor", mps::kinematics_name(kin));
+  // the fastest wave the discrete model carries: c_P for tensor; for pairwise also
+  // sqrt(mu (d+2) / rho), the stiffness of one bond's deviatoric term, which exceeds c_P below
+  // nu ~ 0.3 (measured limits in doc/stability.md)
+  type_wave_speed.assign(ntypes + 1, 0.0);
+  for (int t = 1; t <= ntypes; t++) {
+    const auto &law = laws[type_material[t]];
+    type_wave_speed[t] = law.elastic.c_p;
+    if (form == Formulation::pairwise)
+      type_wave_speed[t] =
+          MAX(law.elastic.c_p, std::sqrt(law.elastic.mu * (dim + 2) / law.data.density));
+  }
+  local_limit = {INFINITY, 1.0, 0};
   ncoef = form == Formulation::tensor ? dim * dim + 1 : (plastic ? 4 : 2);
   comm_count = form == Formulation::tensor ? ncoef : 2;
   comm_forward = comm_count;
@@ -530,6 +544,19 @@ void PairMPSElastoplastic::print_laws()
     vmax = MAX(vmax, std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
   }
   MPI_Allreduce(&vmax, &vmax_all, 1, MPI_DOUBLE, MPI_MAX, world);
+  double dtmin = INFINITY;
+  for (int t = 1; t <= atom->ntypes; t++)
+    if (type_spacing[t] > 0.0)
+      dtmin = MIN(dtmin, type_spacing[t] / (type_wave_speed[t] + vmax_all));
+  const auto dt_fixes = modify->get_fix_by_style("^mps/dt$");
+  adaptive_step = !dt_fixes.empty();
+  // the estimate costs ~1 % of a step: computed every step that fix mps/dt reads it, else
+  // every LIMIT_CHECK_EVERY steps for the warning
+  limit_every = adaptive_step ? dt_fixes[0]->nevery : LIMIT_CHECK_EVERY;
+  // a time step set to the printed estimate (6 digits) counts as at or above it: runs at the
+  // estimate can gain energy (doc/stability.md)
+  const bool above = update->dt > (1.0 - PRINT_PRECISION) * dtmin;
+  warned_step = above; // no second warning from the run's checks (every rank)
   if (comm->me != 0) return;
   std::string s =
       fmt::format("pair mps/elastoplastic: {} formulation, {} kinematics, weight {}",
@@ -543,21 +570,12 @@ void PairMPSElastoplastic::print_laws()
                      nfixed);
   s += "\n";
   // explicit central differences are stable for dt < 2/omega_max. The particle-scale mode has
-  // omega_max ~ 2 c / l0 with c the fastest wave the discrete model carries: c_P for tensor; for
-  // pairwise also sqrt(mu (d+2) / rho), the stiffness of one bond's deviatoric term, which
-  // exceeds c_P below nu ~ 0.3 (measured limits in doc/stability.md). A moving particle
-  // shortens it further, as in any CFL condition: dt < l0 / (c + |v|).
-  const int dim = domain->dimension;
-  double dtmin = 0.0;
+  // omega_max ~ 2 c / l0 (type_wave_speed); a moving particle shortens the limit further, as in
+  // any CFL condition: dt < l0 / (c + |v|).
   for (int t = 1; t <= atom->ntypes; t++) {
     const auto &law = laws[type_material[t]];
     const double l0 = type_spacing[t];
-    double c = law.elastic.c_p;
-    if (form == Formulation::pairwise)
-      c = MAX(c, std::sqrt(law.elastic.mu * (dim + 2) / law.data.density));
-    const double dt = l0 / c;
-    const double dtv = l0 / (c + vmax_all);
-    dtmin = (dtmin == 0.0) ? dtv : MIN(dtmin, dtv);
+    const double dt = l0 / type_wave_speed[t];
     s += fmt::format("  type {} body {} material {}: l0 {:.6g} re {:.6g} lambda {:.6g} mu {:.6g} "
                      "c_P {:.6g} c_S {:.6g} c_bar {:.6g} stable dt estimate {:.6g}\n",
                      t, type_body[t], law.data.name, l0, re_pair[t][t], law.elastic.lambda,
@@ -576,8 +594,9 @@ void PairMPSElastoplastic::print_laws()
   s += fmt::format("  stable dt estimate {:.6g} with the fastest particle ({:.6g} m/s): "
                    "min over types of l0 / (c + v)\n",
                    dtmin, vmax_all);
+  if (adaptive_step) s += "  the time step is set by fix mps/dt\n";
   utils::logmesg(lmp, s);
-  if (update->dt > dtmin)
+  if (above && !adaptive_step)
     error->warning(FLERR,
                    "Time step {} exceeds the mps/elastoplastic stable estimate {} (l0 / (c + v) "
                    "with the fastest particle at {} m/s)",
@@ -699,6 +718,44 @@ void PairMPSElastoplastic::build_families()
                                   bad, atom->tag[j], type_body[type[i]], r, l0);
     }
   collective_error(bad, message);
+}
+
+inline double PairMPSElastoplastic::signal_speed(int i) const
+{
+  const double *v = atom->v[i];
+  return type_wave_speed[atom->type[i]] + std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+}
+
+PairMPSElastoplastic::StepLimit PairMPSElastoplastic::stable_step() const
+{
+  struct {
+    double dt;
+    int tag;
+  } mine = {local_limit.dt, static_cast<int>(local_limit.tag)}, first;
+  MPI_Allreduce(&mine, &first, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
+  const double s = (mine.dt == first.dt && mine.tag == first.tag) ? local_limit.stretch : INFINITY;
+  StepLimit all = {first.dt, 0.0, static_cast<tagint>(first.tag)};
+  MPI_Allreduce(&s, &all.stretch, 1, MPI_DOUBLE, MPI_MIN, world);
+  return all;
+}
+
+// Warn once per run when the time step exceeds the current estimate (compressed particles need
+// smaller steps than the setup's l0 / (c + v)): checked every LIMIT_CHECK_EVERY steps until then.
+void PairMPSElastoplastic::check_step()
+{
+  const int mine = update->dt > (1.0 - PRINT_PRECISION) * local_limit.dt ? 1 : 0;
+  int any = 0;
+  MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
+  if (!any) return;
+  const auto lim = stable_step();
+  warned_step = true;
+  if (comm->me == 0)
+    error->warning(
+        FLERR,
+        "Step {}: the time step {:.6g} exceeds the mps/elastoplastic stable estimate {:.6g} "
+        "set by atom {} (smallest principal stretch {:.4g}): use fix mps/dt or a "
+        "smaller time step",
+        update->ntimestep, update->dt, lim.dt, lim.tag, lim.stretch);
 }
 
 // Raise on every rank the error that one rank found about atom bad_tag (0: none found here):
@@ -946,6 +1003,7 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
     refresh_cache();
   }
 
+  limit_due = update->setupflag || update->ntimestep % limit_every == 0;
   const bool periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
   const bool ev = eflag_either != 0;
   const bool vir = vflag_either != 0;
@@ -974,6 +1032,7 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
     });
   });
 
+  if (limit_due && !warned_step && !adaptive_step) check_step();
   frozen_valid = fixed_groupbit != 0;
   pvector[0] = pvector[1] = 0.0;
   pvector[2] = 0.0;
@@ -1308,6 +1367,7 @@ void PairMPSElastoplastic::compute_tensor()
     tagint bad = 0;
     std::string message;
     double max_distortion2 = 0.0;
+    mps::StableStep<D> limit;
     const bool reuse = frozen_valid && !EFLAG;
     for (int i = 0; i < nlocal; i++) {
       if (reuse && frozen[i] == 2) continue;
@@ -1334,7 +1394,7 @@ void PairMPSElastoplastic::compute_tensor()
       const Mat<D> F = G * A;
 
       const auto &law = laws[type_material[itype]];
-      Mat<D> P;
+      Mat<D> P, Fs = F; // Fs: the in-plane material deformation gradient, for the step limit
       double W = 0.0;
       bool ok;
       if (D == 2 && kin == mps::Kinematics::plane_stress) {
@@ -1355,6 +1415,10 @@ void PairMPSElastoplastic::compute_tensor()
           Mat<3> R;
           memcpy(&R.a[0][0], fref[i], 9 * sizeof(double));
           Fm = F3 * R;
+          if constexpr (D == 2)
+            Fs = mps::in_plane(Fm);
+          else
+            Fs = Fm;
           for (int a = 0; a < 3; a++)
             for (int b = 0; b < 3; b++) {
               const double d = F3.a[a][b] - (a == b ? 1.0 : 0.0);
@@ -1387,6 +1451,8 @@ void PairMPSElastoplastic::compute_tensor()
         continue;
       }
 
+      if (limit_due) limit.offer(type_spacing[itype], signal_speed(i), Fs, atom->tag[i]);
+
       const auto c = mps::tensor_coefficients<D>(F, P, A, volume[i], hg_stiffness[i]);
       for (int a = 0; a < D; a++)
         for (int b = 0; b < D; b++) coef[i][D * a + b] = c.B.a[a][b];
@@ -1404,6 +1470,7 @@ void PairMPSElastoplastic::compute_tensor()
         if (eflag_atom) eatom[i] += e;
       }
     }
+    if (limit_due) local_limit = {limit.dt, limit.stretch, static_cast<tagint>(limit.id)};
     collective_error(bad, message);
     if (attempt > 0 || !update_due(max_distortion2)) break;
     update_reference();
@@ -1483,6 +1550,7 @@ void PairMPSElastoplastic::compute_pairwise()
   // the mean of its two ends' returns, so they settle over several steps) and feed its held
   // neighbours that moving ones read: with plasticity every stress is computed
   const bool reuse = frozen_valid && !EFLAG && !PLASTIC;
+  mps::StableStep<D> limit;
   for (int i = 0; i < nlocal; i++) {
     if (reuse && frozen[i] == 2) continue;
     if (cache_offset[i] == cache_offset[i + 1]) {
@@ -1497,6 +1565,8 @@ void PairMPSElastoplastic::compute_pairwise()
       sum_we += w * eps;
     }
     theta[i] = D * sum_we / n0[i];
+    // the pair forces are linear in the bond strains: compression does not stiffen them
+    if (limit_due) limit.offer_stretch(type_spacing[type[i]], signal_speed(i), 1.0, atom->tag[i]);
     if (!(theta[i] > -1.0) && (bad == 0 || atom->tag[i] < bad)) {
       // crushed (a mean bond shortening of 1/d), or NaN: the motion is no longer resolved
       bad = atom->tag[i];
@@ -1536,6 +1606,7 @@ void PairMPSElastoplastic::compute_pairwise()
       coef[i][1] = p.c_dev;
     }
   }
+  if (limit_due) local_limit = {limit.dt, limit.stretch, static_cast<tagint>(limit.id)};
 
   collective_error(bad, message);
 

@@ -62,6 +62,16 @@ class PairMPSElastoplastic : public Pair {
   double volumetric_strain(int i) const { return theta[i]; }
   int material_of_type(int t) const { return type_material[t]; }
   const mps::Material &material(int m) const { return materials[m]; }
+  // Stable time step at the positions and velocities of the last force evaluation on a step
+  // that is a multiple of fix mps/dt's interval (without the fix: of LIMIT_CHECK_EVERY), or of
+  // a setup: the smallest over particles of l0 / (c + |v|) times (tensor) the particle's
+  // smallest principal stretch, with that particle's ID and stretch. Collective.
+  struct StepLimit {
+    double dt;
+    double stretch;
+    tagint tag;
+  };
+  StepLimit stable_step() const;
 
  private:
   struct MaterialLaw {
@@ -112,6 +122,17 @@ class PairMPSElastoplastic : public Pair {
   int *type_material; // index into materials, -1 if unset
   int *type_body;     // body id, 0 if unset
   double *type_spacing;
+  std::vector<double> type_wave_speed; // c of the time-step estimate, per type
+  StepLimit local_limit;               // stable_step() of the owned particles
+  static constexpr int LIMIT_CHECK_EVERY = 10;
+  static constexpr double PRINT_PRECISION = 1e-5; // relative rounding of a printed estimate
+  int limit_every;                                // steps between two computations of local_limit
+  bool limit_due;                                 // computed at this force evaluation
+  bool adaptive_step;                             // fix mps/dt sets the time step
+  bool warned_step;                               // the time step exceeded the estimate in this run
+  // c + |v| of atom i, the speed of the time-step estimate
+  inline double signal_speed(int i) const;
+  void check_step();
   double **re_pair; // family radius per type pair
 
   FixMPSReference *fixref;

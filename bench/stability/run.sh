@@ -21,7 +21,8 @@
 # Usage: bench/stability/run.sh [--lmp PATH] [--plugin PATH]   (plugin default: build/mpsplugin.so)
 # Environment (space-separated lists; defaults = the full matrix):
 #   DIMS="2 3" FORMS="tensor pairwise" PLASTIC="off on" MATS="nu00 nu30 nu45"
-#   SPEEDS="100 600 1500" DTFS="0.1 0.5 0.8 1.0 1.2"
+#   SPEEDS="100 600 1500" DTFS="0.1 0.5 0.8 1.0 1.2" STEPS="fixed adaptive" (fixed: dt = dtf
+#   times the setup estimate; adaptive: fix mps/dt keeps dt at dtf times the current estimate)
 #   NICE=10 (niceness of the runs), RERUN=first (re-run as a plain run, no checks, the GARBAGE
 #   cell of smallest dtf of each dim/form/plastic/nu/v; all: every GARBAGE cell; no),
 #   PLAIN_TIMEOUT=20 (seconds: a plain run still going then is stopped and reported as running),
@@ -48,13 +49,14 @@ done
 [ -f "$PLUGIN" ] || { echo "run.sh: no plugin at $PLUGIN (--plugin PATH)" >&2; exit 2; }
 
 subset=no
-for v in DIMS FORMS PLASTIC MATS SPEEDS DTFS; do [ -n "${!v:-}" ] && subset=yes; done
+for v in DIMS FORMS PLASTIC MATS SPEEDS DTFS STEPS; do [ -n "${!v:-}" ] && subset=yes; done
 DIMS=${DIMS:-2 3}
 FORMS=${FORMS:-tensor pairwise}
 PLASTIC=${PLASTIC:-off on}
 MATS=${MATS:-nu00 nu30 nu45}
 SPEEDS=${SPEEDS:-100 600 1500}
 DTFS=${DTFS:-0.1 0.5 0.8 1.0 1.2}
+STEPS=${STEPS:-fixed adaptive}
 NICE=${NICE:-10}
 RERUN=${RERUN:-first}
 RESUME=${RESUME:-no}
@@ -65,7 +67,7 @@ OUT=$HERE/out
 mkdir -p "$OUT/logs"
 TSV=$OUT/cells.tsv
 [ "$RESUME" = yes ] && [ -f "$TSV" ] && mv "$TSV" "$TSV.keep"
-printf 'dim\tform\tplastic\tmat\tv\tdtf\tdt\toutcome\tdetail\tafter\n' > "$TSV"
+printf 'step\tdim\tform\tplastic\tmat\tv\tdtf\tdt\toutcome\tdetail\tafter\n' > "$TSV"
 cd "$OUT" || exit 2
 
 lmp() { nice -n "$NICE" "$LMP_BIN" -in "$HERE/in.impact" -var src "$HERE" -var plugin "$PLUGIN" "$@" </dev/null; }
@@ -125,6 +127,7 @@ start=$(date +%s)
 ncell=0
 # phase 1: the cells (RESUME=yes keeps the rows already in out/cells.tsv and runs the others)
 if [ "$RESUME" = yes ] && [ -f "$TSV.keep" ]; then cp "$TSV.keep" "$TSV"; fi
+for step in $STEPS; do
 for dim in $DIMS; do
   for form in $FORMS; do
     for mat in $MATS; do
@@ -136,26 +139,27 @@ for dim in $DIMS; do
             exit 1
           fi
           for dtf in $DTFS; do
-            cell=$dim.$form.$plastic.$mat.v$v.dt$dtf
+            cell=$step.$dim.$form.$plastic.$mat.v$v.dt$dtf
             ncell=$((ncell + 1))
-            if [ "$RESUME" = yes ] && awk -F'\t' -v k="$dim $form $plastic $mat $v $dtf" \
-                 '$1" "$2" "$3" "$4" "$5" "$6 == k {f=1} END{exit !f}' "$TSV"; then
+            if [ "$RESUME" = yes ] && awk -F'\t' -v k="$step $dim $form $plastic $mat $v $dtf" \
+                 '$1" "$2" "$3" "$4" "$5" "$6" "$7 == k {f=1} END{exit !f}' "$TSV"; then
               continue
             fi
             rm -f final.dump
             lmp -var dim "$dim" -var form "$form" -var mat "$mat" -var plastic "$plastic" \
-              -var v "$v" -var dtf "$dtf" -var dt_est "$dt_est" -var dump yes \
+              -var v "$v" -var dtf "$dtf" -var dt_est "$dt_est" -var step "$step" -var dump yes \
               -log "logs/$cell.log" > "logs/$cell.screen" 2>&1
             IFS=$'\t' read -r outcome detail < <(classify "logs/$cell.log" "logs/$cell.screen")
             dt=$(awk -v a="$dtf" -v b="$dt_est" 'BEGIN{printf "%.4g", a*b}')
-            printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t\n' "$dim" "$form" "$plastic" "$mat" \
-              "$v" "$dtf" "$dt" "$outcome" "$detail" >> "$TSV"
+            printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t\n' "$step" "$dim" "$form" \
+              "$plastic" "$mat" "$v" "$dtf" "$dt" "$outcome" "$detail" >> "$TSV"
             printf '%-40s %-8s %s\n' "$cell" "$outcome" "$(cut -c1-100 <<<"$detail")"
           done
         done
       done
     done
   done
+done
 done
 rm -f final.dump "$TSV.keep"
 
@@ -165,17 +169,18 @@ rm -f final.dump "$TSV.keep"
 if [ "$RERUN" != no ]; then
   head -1 "$TSV" > "$TSV.new"
   declare -A seen=()
-  while IFS=$'\t' read -r dim form plastic mat v dtf dt outcome detail after; do
-    group="$dim $form $plastic $mat $v"
+  while IFS=$'\t' read -r step dim form plastic mat v dtf dt outcome detail after; do
+    group="$step $dim $form $plastic $mat $v"
     first=no
     if [ "$outcome" = GARBAGE ] && [ -z "${seen[$group]:-}" ]; then first=yes; seen[$group]=1; fi
     if [ "$outcome" = GARBAGE ] && [ -z "$after" ] && { [ "$RERUN" = all ] || [ $first = yes ]; }; then
-      cell=$dim.$form.$plastic.$mat.v$v.dt$dtf
+      cell=$step.$dim.$form.$plastic.$mat.v$v.dt$dtf
       dt_est=$(dt_estimate "$dim" "$form" "$mat" "$v")
       rm -f final.dump
       timeout "$PLAIN_TIMEOUT" nice -n "$NICE" "$LMP_BIN" -in "$HERE/in.impact" -var src "$HERE" \
         -var plugin "$PLUGIN" -var dim "$dim" -var form "$form" -var mat "$mat" \
-        -var plastic "$plastic" -var v "$v" -var dtf "$dtf" -var dt_est "$dt_est" -var halt no \
+        -var plastic "$plastic" -var v "$v" -var dtf "$dtf" -var dt_est "$dt_est" -var step "$step" \
+        -var halt no \
         -log "logs/$cell.plain.log" > "logs/$cell.plain.screen" 2>&1 </dev/null
       rc=$?
       IFS=$'\t' read -r o2 d2 < <(classify "logs/$cell.plain.log" "logs/$cell.plain.screen")
@@ -191,8 +196,8 @@ if [ "$RERUN" != no ]; then
       after="$o2: $d2"
       printf '%-40s plain run: %s\n' "$cell" "$(cut -c1-100 <<<"$after")" >&2
     fi
-    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$dim" "$form" "$plastic" "$mat" "$v" \
-      "$dtf" "$dt" "$outcome" "$detail" "$after" >> "$TSV.new"
+    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$step" "$dim" "$form" "$plastic" \
+      "$mat" "$v" "$dtf" "$dt" "$outcome" "$detail" "$after" >> "$TSV.new"
   done < <(tail -n +2 "$TSV")
   mv "$TSV.new" "$TSV"
 fi
@@ -252,29 +257,42 @@ def cell_text(r):
     return t
 
 def name(r):
-    return f"{r['dim']}.{r['form']}.{r['plastic']}.{r['mat']}.v{r['v']}.dt{r['dtf']}"
+    return f"{r['step']}.{r['dim']}.{r['form']}.{r['plastic']}.{r['mat']}.v{r['v']}.dt{r['dtf']}"
 
 def command(r):
     return (f"lmp -in in.impact -var plugin PLUGIN -var dim {r['dim']} -var form {r['form']} "
             f"-var mat {r['mat']} -var plastic {r['plastic']} -var v {r['v']} -var dtf {r['dtf']} "
-            f"-var dt_est DT_EST")
+            f"-var dt_est DT_EST -var step {r['step']}")
 
-count = collections.Counter(r['outcome'] for r in rows)
 low = [r for r in rows if float(r['dtf']) <= 0.8]
 lowbad = [r for r in low if r['outcome'] != 'clean']
 cost = sum(wall(name(r)) for r in rows)
+STEP = {'fixed': 'fixed time step (dtf times the setup estimate)',
+        'adaptive': 'adaptive time step (fix mps/dt: dtf times the estimate recomputed every step)'}
 out = ['# Stability matrix: measured outcomes\n']
 out.append('Written by `bench/stability/run.sh` (deck `bench/stability/in.impact`, materials '
            '`materials.mps`; method and discussion in `doc/stability.md`; every cell with its '
            'metrics in `out/cells.tsv`).\n')
 out.append(f'{len(rows)} cells, {cost} s of runs on 1 rank (sum of the cells\' wall times, '
-           f'without the set-ups and the plain re-runs): '
-           f'**{count["clean"]} clean, {count["ERROR"]} ERROR, {count["GARBAGE"]} GARBAGE**. '
-           f'At or below 0.8 of the printed estimate: {len(low) - len(lowbad)} of {len(low)} clean '
-           f'({sum(r["outcome"] == "ERROR" for r in lowbad)} ERROR, '
-           f'{sum(r["outcome"] == "GARBAGE" for r in lowbad)} GARBAGE).\n')
+           f'without the set-ups and the plain re-runs).\n')
+for st in STEP:
+    rs = [r for r in rows if r['step'] == st]
+    if not rs:
+        continue
+    count = collections.Counter(r['outcome'] for r in rs)
+    lo = [r for r in rs if float(r['dtf']) <= 0.8]
+    lb = [r for r in lo if r['outcome'] != 'clean']
+    out.append(f'- {STEP[st]}: {len(rs)} cells, '
+               f'**{count["clean"]} clean, {count["ERROR"]} ERROR, {count["GARBAGE"]} GARBAGE**; '
+               f'at or below 0.8: **{len(lo) - len(lb)} of {len(lo)} clean** '
+               f'({sum(r["outcome"] == "ERROR" for r in lb)} ERROR, '
+               f'{sum(r["outcome"] == "GARBAGE" for r in lb)} GARBAGE)')
+out.append('')
 out.append('Columns: the time step as a fraction of the "stable dt estimate" the style prints '
-           '(l0 / (c + v) with the fastest particle; c = c_P, or for pairwise the larger of c_P and sqrt(mu (d+2) / rho)). `clean`: ran to the end, all checks passed. `ERROR inverted@N`: the style '
+           '(l0 / (c + v) with the fastest particle; c = c_P, or for pairwise the larger of c_P '
+           'and sqrt(mu (d+2) / rho)); adaptive: the fraction of fix mps/dt, of the smallest '
+           'l0 / (c + |v|) over particles times (tensor) the particle\'s smallest principal '
+           'stretch. `clean`: ran to the end, all checks passed. `ERROR inverted@N`: the style '
            'stopped at step N naming the atom and its det F; `ERROR family (no step)`: the style '
            'stopped because an atom lost its whole family, with a message that names the atom but '
            'not the step. `GARBAGE checks@N`: a check of the deck failed at step N with no ERROR '
@@ -287,9 +305,9 @@ out.append('Columns: the time step as a fraction of the "stable dt estimate" the
            'by more than 5 % of the kinetic energy (an accounting check, not part of the outcome).\n')
 groups = collections.OrderedDict()
 for r in rows:
-    groups.setdefault((r['dim'], r['form'], r['plastic']), []).append(r)
-for (dim, form, plastic), rs in groups.items():
-    out.append(f'## {dim}D, {form}, plasticity {plastic}\n')
+    groups.setdefault((r['step'], r['dim'], r['form'], r['plastic']), []).append(r)
+for (st, dim, form, plastic), rs in groups.items():
+    out.append(f'## {st} step: {dim}D, {form}, plasticity {plastic}\n')
     out.append('| nu | v (m/s) | ' + ' | '.join(dtfs) + ' |')
     out.append('|---|---|' + '---|' * len(dtfs))
     cells = collections.OrderedDict()
@@ -305,7 +323,7 @@ out.append('Reproduce in `bench/stability/` with the command shown, `DT_EST` = t
 out.append('| cell | outcome | plain run | command |')
 out.append('|---|---|---|---|')
 for r in lowbad:
-    out.append(f"| {r['dim']}D {r['form']} plastic {r['plastic']} nu {NU.get(r['mat'])} v {r['v']} "
+    out.append(f"| {r['step']} {r['dim']}D {r['form']} plastic {r['plastic']} nu {NU.get(r['mat'])} v {r['v']} "
                f"dtf {r['dtf']} (dt {r['dt']} s) | {r['outcome']}: {r['detail'].strip()} | "
                f"{r['after'] or '-'} | `{command(r)}` |")
 out.append('')

@@ -26,6 +26,7 @@ StyleSet loaded_styles()
 
 const StyleSet mps_styles = {{"pair", "mps/elastoplastic"},
                              {"fix", "mps/plastic"},
+                             {"fix", "mps/dt"},
                              {"fix", "MPS_REFERENCE"},
                              {"compute", "mps/strain"}};
 
@@ -38,10 +39,10 @@ TEST_F(MPSPlugin, LoadRegistersAllStyles)
   EXPECT_EQ(lammps_plugin_count(), 0);
   load_plugin();
   EXPECT_EQ(loaded_styles(), mps_styles);
-  EXPECT_EQ(lammps_plugin_count(), 4);
+  EXPECT_EQ(lammps_plugin_count(), static_cast<int>(mps_styles.size()));
   // loading twice keeps one copy of each style
   load_plugin();
-  EXPECT_EQ(lammps_plugin_count(), 4);
+  EXPECT_EQ(lammps_plugin_count(), static_cast<int>(mps_styles.size()));
   // the styles are usable
   make_2d_block(4, 4);
   EXPECT_NO_THROW(set_pair("tensor plane_strain"));
@@ -50,7 +51,7 @@ TEST_F(MPSPlugin, LoadRegistersAllStyles)
 TEST_F(MPSPlugin, DeletingTheInstanceUnloads)
 {
   load_plugin();
-  EXPECT_EQ(lammps_plugin_count(), 4);
+  EXPECT_EQ(lammps_plugin_count(), static_cast<int>(mps_styles.size()));
   open();
   EXPECT_EQ(lammps_plugin_count(), 0);
   make_2d_block(4, 4);

@@ -1,0 +1,44 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   lammps-mps: MPS elastic-plastic solids for LAMMPS
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(mps/dt,FixMPSDt);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_MPS_DT_H
+#define LMP_FIX_MPS_DT_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+// Adaptive time step for pair_style mps/elastoplastic: every N steps the time step becomes a
+// fraction of the pair style's current stable estimate (l0 / (c + |v|) times the smallest
+// principal stretch of the most compressed particle), within optional bounds. Global scalar:
+// the time step in force; global vector: [1] the estimate, [2] the stretch and [3] the atom ID
+// of the particle that sets it.
+class FixMPSDt : public Fix {
+ public:
+  FixMPSDt(class LAMMPS *, int, char **);
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void end_of_step() override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
+
+ private:
+  double fraction;
+  double dt_min, dt_max; // 0: no bound
+  class PairMPSElastoplastic *pair;
+  double limit[3];
+  void reset();
+};
+
+} // namespace LAMMPS_NS
+
+#endif
+#endif
