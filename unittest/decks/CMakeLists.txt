@@ -112,6 +112,12 @@ mps_add_deck_test(NAME validation.coldspray.ti_ti_1500.cfl01.np2 DECK ${coldspra
                   NP 2 VARS "case=ti_ti;v=1500;cfl=0.1;expect=adhered"
                   CHECK_LOG "MPS CHECK PASS coldspray adhered" LABELS validation coldspray
                   TIMEOUT 600)
+# ... and with fix mps/dt at 0.5 of the stable estimate (adapt 0.5), which finds that step on its
+# own as the jet is compressed: adheres with the same plastic strains, no failure strain needed.
+mps_add_deck_test(NAME validation.coldspray.ti_ti_1500.adaptive.np2 DECK ${coldspray}/in.coldspray
+                  NP 2 VARS "case=ti_ti;v=1500;adapt=0.5;expect=adhered"
+                  CHECK_LOG "MPS CHECK PASS coldspray adhered" LABELS validation coldspray
+                  TIMEOUT 600)
 
 # Stability of free vibration on a jittered lattice for nu = 0, 0.3, 0.49 (in.stability).
 foreach(form tensor pairwise)
