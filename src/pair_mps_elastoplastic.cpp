@@ -30,6 +30,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <type_traits>
 #include <vector>
@@ -55,7 +56,8 @@ PairMPSElastoplastic::PairMPSElastoplastic(LAMMPS *lmp)
       nupdates(0), warned_update_dt(false), have_contact(false), contact_settings(nullptr),
       contact(nullptr), contact_needs_velocity(false), contact_adhesion(false),
       contact_offset(nullptr), contact_j(nullptr), contact_capacity(0), type_material(nullptr),
-      type_body(nullptr), type_spacing(nullptr), local_limit{INFINITY, 1.0, 0}, limit_every(1),
+      type_body(nullptr), type_spacing(nullptr), local_limit{INFINITY, 1.0, 0}, step_factor(-1.0), setup_estimate(0.0), measuring(false),
+      limit_every(1),
       limit_due(true), adaptive_step(false), warned_step(false), re_pair(nullptr), fixref(nullptr),
       plastic(nullptr), list_family(nullptr), nmax_cache(0), cache_offset(nullptr),
       cache_j(nullptr), cache_w(nullptr), cache_r0(nullptr), cache_capacity(0), cache_stamp(-1),
@@ -128,6 +130,7 @@ void PairMPSElastoplastic::settings(int narg, char **arg)
   break_factor = DEFAULT_BREAK;
   update_threshold = 0.0;
   fixed_group.clear();
+  step_factor = -1.0; // measured again at the next setup
 
   const std::string f = arg[0];
   if (f == "tensor")
@@ -550,6 +553,7 @@ void PairMPSElastoplastic::print_laws()
       dtmin = MIN(dtmin, type_spacing[t] / (type_wave_speed[t] + vmax_all));
   const auto dt_fixes = modify->get_fix_by_style("^mps/dt$");
   adaptive_step = !dt_fixes.empty();
+  setup_estimate = dtmin;
   // the estimate costs ~1 % of a step: computed every step that fix mps/dt reads it, else
   // every LIMIT_CHECK_EVERY steps for the warning
   limit_every = adaptive_step ? dt_fixes[0]->nevery : LIMIT_CHECK_EVERY;
@@ -1003,34 +1007,16 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
     refresh_cache();
   }
 
+  if (step_factor < 0.0) {
+    measure_linear_limit();
+    ev_init(eflag, vflag);
+  }
+
   limit_due = update->setupflag || update->ntimestep % limit_every == 0;
-  const bool periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
   const bool ev = eflag_either != 0;
   const bool vir = vflag_either != 0;
   const int dim = domain->dimension;
-
-  // one instantiation of the loops per combination, so a scene pays only for what it uses
-  with_flag(ev, [&](auto e) {
-    with_flag(vir, [&](auto v) {
-      with_flag(periodic, [&](auto p) {
-        with_flag(plastic != nullptr, [&](auto pl) {
-          constexpr bool E = decltype(e)::value, V = decltype(v)::value;
-          constexpr bool P = decltype(p)::value, PL = decltype(pl)::value;
-          if (form == Formulation::tensor) {
-            if (dim == 2)
-              this->template compute_tensor<2, E, V, P, PL>();
-            else
-              this->template compute_tensor<3, E, V, P, PL>();
-          } else {
-            if (dim == 2)
-              this->template compute_pairwise<2, E, V, P, PL>();
-            else
-              this->template compute_pairwise<3, E, V, P, PL>();
-          }
-        });
-      });
-    });
-  });
+  internal_forces(ev, vir);
 
   if (limit_due && !warned_step && !adaptive_step) check_step();
   frozen_valid = fixed_groupbit != 0;
@@ -1054,6 +1040,138 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
       });
     });
   }
+}
+
+// The internal (family) forces on the owned atoms, added to f.
+void PairMPSElastoplastic::internal_forces(bool ev, bool vir)
+{
+  const bool periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
+  const int dim = domain->dimension;
+  // one instantiation of the loops per combination, so a scene pays only for what it uses
+  with_flag(ev, [&](auto e) {
+    with_flag(vir, [&](auto v) {
+      with_flag(periodic, [&](auto p) {
+        with_flag(plastic != nullptr, [&](auto pl) {
+          constexpr bool E = decltype(e)::value, V = decltype(v)::value;
+          constexpr bool P = decltype(p)::value, PL = decltype(pl)::value;
+          if (form == Formulation::tensor) {
+            if (dim == 2)
+              this->template compute_tensor<2, E, V, P, PL>();
+            else
+              this->template compute_tensor<3, E, V, P, PL>();
+          } else {
+            if (dim == 2)
+              this->template compute_pairwise<2, E, V, P, PL>();
+            else
+              this->template compute_pairwise<3, E, V, P, PL>();
+          }
+        });
+      });
+    });
+  });
+}
+
+// A number in [-1, 1) from an atom ID and a component (splitmix64): the same start vector of
+// the power iteration on any decomposition.
+static double unit_hash(tagint tag, int component)
+{
+  uint64_t z = static_cast<uint64_t>(tag) * 3u + static_cast<uint64_t>(component) +
+               0x9e3779b97f4a7c15ull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * 0x1.0p-52 - 1.0;
+}
+
+// The exact linear time-step limit of the particles as they are at the first setup: velocity
+// Verlet is stable for dt < 2 / omega_max, omega_max^2 the largest eigenvalue of M^-1 K. Power
+// iteration on the internal forces at x + eps u (K u = -f / eps; the Rayleigh quotient rises to
+// omega_max^2 from below). Free surfaces, corners, jitter and mixed materials put it below the
+// lattice value l0 / c (doc/stability.md); step_factor = min(1, its ratio to min l0 / c) scales
+// every estimate of the style. Contact is left out (bodies are apart or just touching at
+// setup); held particles (keyword fixed) and detached ones do not move.
+void PairMPSElastoplastic::measure_linear_limit()
+{
+  const int nlocal = atom->nlocal, dim = domain->dimension;
+  double **x = atom->x, **f = atom->f;
+  const int *type = atom->type, *mask = atom->mask;
+  auto moving = [&](int i) {
+    return cache_offset[i + 1] > cache_offset[i] &&
+           !(fixed_groupbit && (mask[i] & fixed_groupbit));
+  };
+  auto mass_of = [&](int i) { return atom->rmass ? atom->rmass[i] : atom->mass[type[i]]; };
+  double l0c = INFINITY, l0min = INFINITY;
+  for (int t = 1; t <= atom->ntypes; t++)
+    if (type_spacing[t] > 0.0) {
+      l0c = MIN(l0c, type_spacing[t] / type_wave_speed[t]);
+      l0min = MIN(l0min, type_spacing[t]);
+    }
+  const double eps = 1e-6 * l0min;
+  std::vector<double> x0(3 * nlocal), u(3 * nlocal, 0.0);
+  for (int i = 0; i < nlocal; i++)
+    for (int a = 0; a < 3; a++) {
+      x0[3 * i + a] = x[i][a];
+      if (moving(i) && a < dim) u[3 * i + a] = unit_hash(atom->tag[i], a);
+    }
+  // u scaled to a largest component of 1, so that no particle moves by more than eps (the
+  // iterates concentrate on a few particles: a surface or corner mode)
+  auto normalise = [&]() {
+    double local = 0.0, all = 0.0;
+    for (const auto c : u) local = MAX(local, std::fabs(c));
+    MPI_Allreduce(&local, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+    const double s = all > 0.0 ? 1.0 / all : 0.0;
+    for (auto &c : u) c *= s;
+    return all > 0.0;
+  };
+  double omega2 = 0.0;
+  int iterations = 0;
+  measuring = true;
+  frozen_valid = false;
+  ev_init(0, 0);
+  limit_due = false;
+  if (normalise()) {
+    for (; iterations < LINEAR_LIMIT_ITERATIONS; iterations++) {
+      for (int i = 0; i < nlocal; i++)
+        for (int a = 0; a < 3; a++) {
+          x[i][a] = x0[3 * i + a] + eps * u[3 * i + a];
+          f[i][a] = 0.0;
+        }
+      comm->forward_comm();
+      internal_forces(false, false);
+      double local[2] = {0.0, 0.0}, all[2]; // u.K u, u.M u
+      for (int i = 0; i < nlocal; i++)
+        for (int a = 0; a < 3; a++) {
+          local[0] -= u[3 * i + a] * f[i][a] / eps;
+          local[1] += mass_of(i) * u[3 * i + a] * u[3 * i + a];
+        }
+      MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_SUM, world);
+      if (all[1] > 0.0) omega2 = MAX(omega2, all[0] / all[1]); // the Rayleigh quotient
+      for (int i = 0; i < nlocal; i++)
+        for (int a = 0; a < 3; a++)
+          u[3 * i + a] = moving(i) && a < dim ? -f[i][a] / (eps * mass_of(i)) : 0.0;
+      if (!normalise()) break;
+    }
+  }
+  for (int i = 0; i < nlocal; i++)
+    for (int a = 0; a < 3; a++) {
+      x[i][a] = x0[3 * i + a];
+      f[i][a] = 0.0;
+    }
+  comm->forward_comm();
+  measuring = false;
+  frozen_valid = false;
+
+  // the Rayleigh quotient converges from below: a margin on omega; three digits, so that the
+  // factor does not depend on the summation order of the ranks
+  const double dt_linear = omega2 > 0.0 ? 2.0 / (LINEAR_LIMIT_MARGIN * std::sqrt(omega2)) : INFINITY;
+  step_factor = std::isfinite(l0c) ? std::floor(1000.0 * MIN(1.0, dt_linear / l0c)) / 1000.0 : 1.0;
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "pair mps/elastoplastic: linear limit of the particles as set up 2/omega_max "
+                   "{:.6g} ({:.4g} min l0/c, {} force evaluations): the estimates are scaled "
+                   "by {:.4g}, stable dt estimate {:.6g} with the fastest particle\n",
+                   dt_linear, dt_linear / l0c, iterations, step_factor,
+                   step_factor * setup_estimate);
 }
 
 // Contact partners of every owned atom from the full perpetual list (which holds only pairs of
@@ -1451,7 +1569,8 @@ void PairMPSElastoplastic::compute_tensor()
         continue;
       }
 
-      if (limit_due) limit.offer(type_spacing[itype], signal_speed(i), Fs, atom->tag[i]);
+      if (limit_due)
+        limit.offer(step_factor * type_spacing[itype], signal_speed(i), Fs, atom->tag[i]);
 
       const auto c = mps::tensor_coefficients<D>(F, P, A, volume[i], hg_stiffness[i]);
       for (int a = 0; a < D; a++)
@@ -1472,7 +1591,7 @@ void PairMPSElastoplastic::compute_tensor()
     }
     if (limit_due) local_limit = {limit.dt, limit.stretch, static_cast<tagint>(limit.id)};
     collective_error(bad, message);
-    if (attempt > 0 || !update_due(max_distortion2)) break;
+    if (attempt > 0 || measuring || !update_due(max_distortion2)) break;
     update_reference();
   }
   comm->forward_comm(this);
@@ -1566,7 +1685,8 @@ void PairMPSElastoplastic::compute_pairwise()
     }
     theta[i] = D * sum_we / n0[i];
     // the pair forces are linear in the bond strains: compression does not stiffen them
-    if (limit_due) limit.offer_stretch(type_spacing[type[i]], signal_speed(i), 1.0, atom->tag[i]);
+    if (limit_due)
+      limit.offer_stretch(step_factor * type_spacing[type[i]], signal_speed(i), 1.0, atom->tag[i]);
     if (!(theta[i] > -1.0) && (bad == 0 || atom->tag[i] < bad)) {
       // crushed (a mean bond shortening of 1/d), or NaN: the motion is no longer resolved
       bad = atom->tag[i];

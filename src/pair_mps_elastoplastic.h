@@ -124,6 +124,13 @@ class PairMPSElastoplastic : public Pair {
   double *type_spacing;
   std::vector<double> type_wave_speed; // c of the time-step estimate, per type
   StepLimit local_limit;               // stable_step() of the owned particles
+  // min(1, 2 / omega_max of the particles at the first setup over min l0 / c): every estimate
+  // is scaled by it (-1: not measured yet)
+  double step_factor;
+  double setup_estimate; // min l0 / (c + v_max) of the last init
+  bool measuring; // measure_linear_limit() is evaluating perturbed forces
+  static constexpr int LINEAR_LIMIT_ITERATIONS = 40;
+  static constexpr double LINEAR_LIMIT_MARGIN = 1.01;
   static constexpr int LIMIT_CHECK_EVERY = 10;
   static constexpr double PRINT_PRECISION = 1e-5; // relative rounding of a printed estimate
   int limit_every;                                // steps between two computations of local_limit
@@ -133,6 +140,8 @@ class PairMPSElastoplastic : public Pair {
   // c + |v| of atom i, the speed of the time-step estimate
   inline double signal_speed(int i) const;
   void check_step();
+  void measure_linear_limit();
+  void internal_forces(bool ev, bool vir);
   double **re_pair; // family radius per type pair
 
   FixMPSReference *fixref;

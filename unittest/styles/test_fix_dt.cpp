@@ -6,6 +6,7 @@
 
 #include "mps_fixture.h"
 
+#include <algorithm>
 #include <cmath>
 
 using namespace mpstest;
@@ -141,4 +142,50 @@ TEST_F(MPSAdaptiveStep, WarnsWhenCompressionLowersTheEstimate)
   EXPECT_THAT(text, ContainsRegex("WARNING: Step 0: the time step [0-9.e-]+ exceeds the "
                                   "mps/elastoplastic stable estimate [0-9.e-]+ set by atom [0-9]+ "
                                   "\\(smallest principal stretch 0.5\\): use fix mps/dt"));
+}
+
+// The estimate is scaled by the measured linear limit 2 / omega_max of the particles at the
+// first setup (power iteration, 40 force evaluations) when that is below l0 / c: free surfaces
+// and corners of a 3D pairwise block put it there; a periodic tensor lattice, whose limit is
+// about 1.6 l0 / c_P, keeps the factor 1. The measurement leaves no trace: the positions are
+// restored bitwise and the forces equal those of a second run 0, which measures nothing.
+TEST_F(MPSAdaptiveStep, ScaledByTheLinearLimitOfTheBodyAsSetUp)
+{
+  open(logfile);
+  load_plugin();
+  make_3d_block(6, 6, 6);
+  set_pair("pairwise 3d");
+  const auto x_before = positions();
+  commands({"fix dt all mps/dt 0.5", "run 0"});
+  const auto x_after = positions();
+  const auto f_first = forces();
+  command("run 0");
+  EXPECT_EQ(max_abs_difference(x_before, x_after), 0.0);
+  EXPECT_EQ(max_abs_difference(f_first, forces()), 0.0);
+  const Lame l = copper_lame("3d");
+  const double c = std::max(std::sqrt((l.lambda + 2.0 * l.mu) / RHO_CU), std::sqrt(5.0 * l.mu / RHO_CU));
+  const double factor = evaluate("f_dt[1]") / (L0 / c);
+  close();
+  const std::string text = read_text_file(logfile);
+  EXPECT_THAT(text, ContainsRegex("linear limit of the particles as set up 2/omega_max [0-9.e-]+ "
+                                  "\\([0-9.]+ min l0/c, 40 force evaluations\\): the estimates "
+                                  "are scaled by 0\\.[0-9]+"));
+  EXPECT_GT(factor, 0.5);
+  EXPECT_LT(factor, 0.99);
+  const auto at = text.find("the estimates are scaled by ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_NEAR(factor, std::stod(text.substr(at + 28)), 1e-12);
+
+  open(logfile);
+  load_plugin();
+  // a periodic 6 x 6 x 6 simple cubic lattice
+  commands({"units si", "dimension 3", "boundary p p p", "atom_style atomic",
+            "atom_modify map array", "lattice sc " + num(L0), "region box block 0 6 0 6 0 6",
+            "create_box 1 box", "create_atoms 1 box", "mass 1 " + num(RHO_CU * L0 * L0 * L0)});
+  set_pair("tensor 3d");
+  commands({"fix dt all mps/dt 0.5", "run 0"});
+  const Lame l3 = copper_lame("3d");
+  EXPECT_NEAR(evaluate("f_dt[1]"), L0 / std::sqrt((l3.lambda + 2.0 * l3.mu) / RHO_CU), 1e-12);
+  close();
+  EXPECT_THAT(read_text_file(logfile), ContainsRegex("the estimates are scaled by 1,"));
 }
