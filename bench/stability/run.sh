@@ -288,11 +288,12 @@ for st in STEP:
                f'({sum(r["outcome"] == "ERROR" for r in lb)} ERROR, '
                f'{sum(r["outcome"] == "GARBAGE" for r in lb)} GARBAGE)')
 out.append('')
-out.append('Columns: the time step as a fraction of the "stable dt estimate" the style prints '
-           '(l0 / (c + v) with the fastest particle; c = c_P, or for pairwise the larger of c_P '
-           'and sqrt(mu (d+2) / rho)); adaptive: the fraction of fix mps/dt, of the smallest '
-           'l0 / (c + |v|) over particles times (tensor) the particle\'s smallest principal '
-           'stretch. `clean`: ran to the end, all checks passed. `ERROR inverted@N`: the style '
+out.append('Columns: the time step as a fraction of the smallest "stable dt estimate" the style '
+           'prints at setup (kappa l0 / (c + v) with the fastest particle; c = c_P, or for '
+           'pairwise the larger of c_P and sqrt(mu (d+2) / rho); kappa <= 1 the measured linear '
+           'limit of the particles as set up over l0 / c); adaptive: the fraction of fix mps/dt, '
+           'of the smallest kappa l0 / (c + |v|) over particles times (tensor) the particle\'s '
+           'smallest principal stretch. `clean`: ran to the end, all checks passed. `ERROR inverted@N`: the style '
            'stopped at step N naming the atom and its det F; `ERROR family (no step)`: the style '
            'stopped because an atom lost its whole family, with a message that names the atom but '
            'not the step. `GARBAGE checks@N`: a check of the deck failed at step N with no ERROR '
