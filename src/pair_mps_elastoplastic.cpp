@@ -56,15 +56,14 @@ PairMPSElastoplastic::PairMPSElastoplastic(LAMMPS *lmp)
       nupdates(0), warned_update_dt(false), have_contact(false), contact_settings(nullptr),
       contact(nullptr), contact_needs_velocity(false), contact_adhesion(false),
       contact_offset(nullptr), contact_j(nullptr), contact_capacity(0), type_material(nullptr),
-      type_body(nullptr), type_spacing(nullptr), local_limit{INFINITY, 1.0, 0}, step_factor(-1.0), setup_estimate(0.0), measuring(false),
-      limit_every(1),
-      limit_due(true), adaptive_step(false), warned_step(false), re_pair(nullptr), fixref(nullptr),
-      plastic(nullptr), list_family(nullptr), nmax_cache(0), cache_offset(nullptr),
-      cache_j(nullptr), cache_w(nullptr), cache_r0(nullptr), cache_capacity(0), cache_stamp(-1),
-      families_fresh(false), nmax_atom(0), volume(nullptr), n0(nullptr), shape_inv(nullptr),
-      hg_stiffness(nullptr), defgrad(nullptr), kirchhoff(nullptr), theta(nullptr), coef(nullptr),
-      ncoef(0), comm_first(0), comm_count(0), keep_fields(false), fixed_groupbit(0), nfixed(0),
-      frozen(nullptr), frozen_valid(false)
+      type_body(nullptr), type_spacing(nullptr), local_limit{INFINITY, 1.0, 0}, step_factor(-1.0),
+      setup_estimate(0.0), measuring(false), limit_every(1), limit_due(true), adaptive_step(false),
+      warned_step(false), re_pair(nullptr), fixref(nullptr), plastic(nullptr), list_family(nullptr),
+      nmax_cache(0), cache_offset(nullptr), cache_j(nullptr), cache_w(nullptr), cache_r0(nullptr),
+      cache_capacity(0), cache_stamp(-1), families_fresh(false), nmax_atom(0), volume(nullptr),
+      n0(nullptr), shape_inv(nullptr), hg_stiffness(nullptr), defgrad(nullptr), kirchhoff(nullptr),
+      theta(nullptr), coef(nullptr), ncoef(0), comm_first(0), comm_count(0), keep_fields(false),
+      fixed_groupbit(0), nfixed(0), frozen(nullptr), frozen_valid(false)
 {
   single_enable = 0;
   restartinfo = 0;
@@ -554,8 +553,8 @@ void PairMPSElastoplastic::print_laws()
   const auto dt_fixes = modify->get_fix_by_style("^mps/dt$");
   adaptive_step = !dt_fixes.empty();
   setup_estimate = dtmin;
-  // the estimate costs ~1 % of a step: computed every step that fix mps/dt reads it, else
-  // every LIMIT_CHECK_EVERY steps for the warning
+  // the estimate costs 2.6 % of the instructions of a step (callgrind, paper's scene): computed
+  // every step that fix mps/dt reads it, else every LIMIT_CHECK_EVERY steps for the warning
   limit_every = adaptive_step ? dt_fixes[0]->nevery : LIMIT_CHECK_EVERY;
   // a time step set to the printed estimate (6 digits) counts as at or above it: runs at the
   // estimate can gain energy (doc/stability.md)
@@ -1075,8 +1074,8 @@ void PairMPSElastoplastic::internal_forces(bool ev, bool vir)
 // the power iteration on any decomposition.
 static double unit_hash(tagint tag, int component)
 {
-  uint64_t z = static_cast<uint64_t>(tag) * 3u + static_cast<uint64_t>(component) +
-               0x9e3779b97f4a7c15ull;
+  uint64_t z =
+      static_cast<uint64_t>(tag) * 3u + static_cast<uint64_t>(component) + 0x9e3779b97f4a7c15ull;
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
   z ^= z >> 31;
@@ -1096,8 +1095,7 @@ void PairMPSElastoplastic::measure_linear_limit()
   double **x = atom->x, **f = atom->f;
   const int *type = atom->type, *mask = atom->mask;
   auto moving = [&](int i) {
-    return cache_offset[i + 1] > cache_offset[i] &&
-           !(fixed_groupbit && (mask[i] & fixed_groupbit));
+    return cache_offset[i + 1] > cache_offset[i] && !(fixed_groupbit && (mask[i] & fixed_groupbit));
   };
   auto mass_of = [&](int i) { return atom->rmass ? atom->rmass[i] : atom->mass[type[i]]; };
   double l0c = INFINITY, l0min = INFINITY;
@@ -1163,7 +1161,8 @@ void PairMPSElastoplastic::measure_linear_limit()
 
   // the Rayleigh quotient converges from below: a margin on omega; three digits, so that the
   // factor does not depend on the summation order of the ranks
-  const double dt_linear = omega2 > 0.0 ? 2.0 / (LINEAR_LIMIT_MARGIN * std::sqrt(omega2)) : INFINITY;
+  const double dt_linear =
+      omega2 > 0.0 ? 2.0 / (LINEAR_LIMIT_MARGIN * std::sqrt(omega2)) : INFINITY;
   step_factor = std::isfinite(l0c) ? std::floor(1000.0 * MIN(1.0, dt_linear / l0c)) / 1000.0 : 1.0;
   if (comm->me == 0)
     utils::logmesg(lmp,

@@ -128,7 +128,7 @@ class PairMPSElastoplastic : public Pair {
   // is scaled by it (-1: not measured yet)
   double step_factor;
   double setup_estimate; // min l0 / (c + v_max) of the last init
-  bool measuring; // measure_linear_limit() is evaluating perturbed forces
+  bool measuring;        // measure_linear_limit() is evaluating perturbed forces
   static constexpr int LINEAR_LIMIT_ITERATIONS = 40;
   static constexpr double LINEAR_LIMIT_MARGIN = 1.01;
   static constexpr int LIMIT_CHECK_EVERY = 10;

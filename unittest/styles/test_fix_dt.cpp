@@ -163,7 +163,8 @@ TEST_F(MPSAdaptiveStep, ScaledByTheLinearLimitOfTheBodyAsSetUp)
   EXPECT_EQ(max_abs_difference(x_before, x_after), 0.0);
   EXPECT_EQ(max_abs_difference(f_first, forces()), 0.0);
   const Lame l = copper_lame("3d");
-  const double c = std::max(std::sqrt((l.lambda + 2.0 * l.mu) / RHO_CU), std::sqrt(5.0 * l.mu / RHO_CU));
+  const double c =
+      std::max(std::sqrt((l.lambda + 2.0 * l.mu) / RHO_CU), std::sqrt(5.0 * l.mu / RHO_CU));
   const double factor = evaluate("f_dt[1]") / (L0 / c);
   close();
   const std::string text = read_text_file(logfile);
