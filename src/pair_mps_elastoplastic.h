@@ -64,8 +64,8 @@ class PairMPSElastoplastic : public Pair {
   const mps::Material &material(int m) const { return materials[m]; }
   // Stable time step at the positions and velocities of the last force evaluation on a step
   // that is a multiple of fix mps/dt's interval (without the fix: of LIMIT_CHECK_EVERY), or of
-  // a setup: the smallest over particles of l0 / (c + |v|) times (tensor) the particle's
-  // smallest principal stretch, with that particle's ID and stretch. Collective.
+  // a setup: the smallest over particles of step_factor l0 / (c + |v|) times (tensor) the
+  // particle's smallest principal stretch, with that particle's ID and stretch. Collective.
   struct StepLimit {
     double dt;
     double stretch;
