@@ -53,13 +53,13 @@ PairMPSElastoplastic::PairMPSElastoplastic(LAMMPS *lmp)
     : Pair(lmp), form(Formulation::tensor), kin(mps::Kinematics::three_d),
       weight_kind(mps::WeightKind::standard), re_factor(DEFAULT_RE), re_length(0.0),
       alpha_hourglass(DEFAULT_HOURGLASS), break_factor(DEFAULT_BREAK), update_threshold(0.0),
-      nupdates(0), warned_update_dt(false), have_contact(false), contact_settings(nullptr),
-      contact(nullptr), contact_needs_velocity(false), contact_adhesion(false),
-      contact_offset(nullptr), contact_j(nullptr), contact_capacity(0), type_material(nullptr),
-      type_body(nullptr), type_spacing(nullptr), local_limit{INFINITY, 1.0, 0}, step_factor(-1.0),
-      setup_estimate(0.0), measuring(false), limit_every(1), limit_due(true), adaptive_step(false),
-      warned_step(false), re_pair(nullptr), fixref(nullptr), plastic(nullptr), list_family(nullptr),
-      nmax_cache(0), cache_offset(nullptr), cache_j(nullptr), cache_w(nullptr), cache_r0(nullptr),
+      nupdates(0), have_contact(false), contact_settings(nullptr), contact(nullptr),
+      contact_needs_velocity(false), contact_adhesion(false), contact_offset(nullptr),
+      contact_j(nullptr), contact_capacity(0), type_material(nullptr), type_body(nullptr),
+      type_spacing(nullptr), local_limit{INFINITY, 1.0, 0}, step_factor(-1.0), setup_estimate(0.0),
+      measuring(false), limit_every(1), limit_due(true), adaptive_step(false), warned_step(false),
+      re_pair(nullptr), fixref(nullptr), plastic(nullptr), list_family(nullptr), nmax_cache(0),
+      cache_offset(nullptr), cache_j(nullptr), cache_w(nullptr), cache_r0(nullptr),
       cache_capacity(0), cache_stamp(-1), families_fresh(false), nmax_atom(0), volume(nullptr),
       n0(nullptr), shape_inv(nullptr), hg_stiffness(nullptr), defgrad(nullptr), kirchhoff(nullptr),
       theta(nullptr), coef(nullptr), ncoef(0), comm_first(0), comm_count(0), keep_fields(false),
@@ -477,7 +477,6 @@ void PairMPSElastoplastic::init_style()
     fixref =
         dynamic_cast<FixMPSReference *>(modify->add_fix(fmt::format("{} all {}", FIX_ID, FIX_ID)));
   cache_stamp = -1;
-  warned_update_dt = false;
 
   if (plastic && form == Formulation::pairwise) fixref->set_pair_values(2);
   if (update_threshold > 0.0) fixref->enable_fref();
@@ -1350,8 +1349,9 @@ void PairMPSElastoplastic::update_reference()
   refresh_cache();
   nupdates++;
 
-  // Compressed particles now sit closer than l0 in the reference, and the stable time step
-  // shrinks with their distance: l0 / (c + v) of the setup becomes d_min / (c + v).
+  // Compressed particles now sit closer than l0 in the reference: the log names the nearest
+  // partners and the step they allow, d_min / (c + v) (the run's step check warns when dt
+  // exceeds the estimate, which follows the compression through fref)
   const bool periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
   const int *type = atom->type;
   double local[2] = {INFINITY, INFINITY}, all[2]; // nearest partner / l0, estimate
@@ -1366,25 +1366,16 @@ void PairMPSElastoplastic::update_reference()
       d2 = MIN(d2, X[0] * X[0] + X[1] * X[1] + X[2] * X[2]);
     }
     if (d2 == INFINITY) continue;
-    const double *v = atom->v[i];
-    const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     const double d = std::sqrt(d2);
     local[0] = MIN(local[0], d / type_spacing[type[i]]);
-    local[1] = MIN(local[1], d / (laws[type_material[type[i]]].elastic.c_p + speed));
+    local[1] = MIN(local[1], step_factor * d / signal_speed(i));
   }
   MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_MIN, world);
-  if (comm->me == 0) {
+  if (comm->me == 0)
     utils::logmesg(lmp,
                    "pair mps/elastoplastic: reference update {} at step {}: nearest partners "
                    "{:.4g} l0 apart, stable dt estimate {:.6g}\n",
                    nupdates, update->ntimestep, all[0], all[1]);
-    if (update->dt > all[1] && !warned_update_dt)
-      error->warning(FLERR,
-                     "Time step {} exceeds the mps/elastoplastic stable estimate {} after the "
-                     "reference update at step {} (compressed particles are {:.4g} l0 apart)",
-                     update->dt, all[1], update->ntimestep, all[0]);
-  }
-  if (update->dt > all[1]) warned_update_dt = true;
 }
 
 // Distance of a pair separated by dx in the reference configuration, pulled back to the initial

@@ -96,8 +96,7 @@ class PairMPSElastoplastic : public Pair {
   double break_factor; // family bonds longer than break_factor * re are dropped
   // families are rebuilt on the current configuration when some |F - I| exceeds this (0: never)
   double update_threshold;
-  bigint nupdates;       // reference updates since the pair style was defined
-  bool warned_update_dt; // the time step exceeded the estimate after an update in this run
+  bigint nupdates; // reference updates since the pair style was defined
   bool have_contact;
 
   // pair_coeff I J contact keywords, resolved into contact[I][J] laws at init_one
