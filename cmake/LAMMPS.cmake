@@ -4,13 +4,19 @@
 #  LAMMPS_SOURCE_DIR  LAMMPS's src/ folder. Given: nothing is downloaded.
 #  LAMMPS_BINARY_DIR  the LAMMPS build folder holding lmp, liblammps.so and CMakeCache.txt.
 #  MPS_CACHE_DIR      where a fetched LAMMPS tree and its build are kept (outside the clone).
+#  MPS_LAMMPS_VERSION the release to fetch when no LAMMPS_SOURCE_DIR is given: 4Feb2025 (default)
+#                     or 4Jul2026 (tools/fetch_lammps.sh).
+# tools/build.sh fetches and builds LAMMPS itself (with progress on the terminal) and passes
+# both folders; a plain `cmake -S . -B build` does the same steps here, quietly.
 
 set(MPS_CACHE_DIR "$ENV{HOME}/.cache/lammps-mps" CACHE PATH "Cache for the fetched LAMMPS tree and build")
-set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS src/ folder (empty: fetch LAMMPS 4Feb2025)")
+set(MPS_LAMMPS_VERSION "4Feb2025" CACHE STRING "LAMMPS release to fetch (4Feb2025 or 4Jul2026)")
+set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS src/ folder (empty: fetch MPS_LAMMPS_VERSION)")
 set(LAMMPS_BINARY_DIR "" CACHE PATH "LAMMPS build folder (empty: build it in MPS_CACHE_DIR)")
 
 if(NOT LAMMPS_SOURCE_DIR)
   execute_process(COMMAND bash ${PROJECT_SOURCE_DIR}/tools/fetch_lammps.sh ${MPS_CACHE_DIR}
+                          ${MPS_LAMMPS_VERSION}
                   OUTPUT_VARIABLE _tree OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE _rc)
   if(NOT _rc EQUAL 0)
     message(FATAL_ERROR "Fetching LAMMPS failed (tools/fetch_lammps.sh); pass -D LAMMPS_SOURCE_DIR=.../src instead")
@@ -32,6 +38,12 @@ if(NOT LAMMPS_BINARY_DIR)
   set(LAMMPS_BINARY_DIR "${_build}" CACHE PATH "LAMMPS build folder" FORCE)
 endif()
 
+# Another LAMMPS than at the last configure (a version switch): find lmp and liblammps anew.
+if(NOT "${LAMMPS_BINARY_DIR}" STREQUAL "${_MPS_LAMMPS_BINARY_DIR_FOUND}")
+  unset(LAMMPS_EXECUTABLE CACHE)
+  unset(LAMMPS_LIBRARY CACHE)
+endif()
+set(_MPS_LAMMPS_BINARY_DIR_FOUND "${LAMMPS_BINARY_DIR}" CACHE INTERNAL "")
 find_program(LAMMPS_EXECUTABLE lmp PATHS ${LAMMPS_BINARY_DIR} NO_DEFAULT_PATH REQUIRED)
 find_library(LAMMPS_LIBRARY lammps PATHS ${LAMMPS_BINARY_DIR} NO_DEFAULT_PATH REQUIRED)
 
@@ -58,4 +70,6 @@ if(LMP_BUILD_OMP)
   target_compile_definitions(lammps_headers INTERFACE LAMMPS_OMP_COMPAT=4)
   target_link_libraries(lammps_headers INTERFACE OpenMP::OpenMP_CXX)
 endif()
-message(STATUS "LAMMPS: ${LAMMPS_EXECUTABLE} (sizes ${_sizes}, OpenMP ${LMP_BUILD_OMP})")
+file(STRINGS "${LAMMPS_SOURCE_DIR}/version.h" _version REGEX "LAMMPS_VERSION")
+string(REGEX REPLACE ".*\"(.*)\".*" "\\1" LAMMPS_VERSION_STRING "${_version}")
+message(STATUS "LAMMPS ${LAMMPS_VERSION_STRING}: ${LAMMPS_EXECUTABLE} (sizes ${_sizes}, OpenMP ${LMP_BUILD_OMP})")

@@ -21,7 +21,8 @@
 using namespace LAMMPS_NS;
 
 // Columns follow the keywords: strain (2D exx eyy exy, 3D exx eyy ezz exy exz eyz), volumetric,
-// vonmises, plastic (eps_p T), stress (2D sxx syy sxy szz, 3D sxx syy szz sxy sxz syz). Without
+// vonmises, plastic (eps_p T), stress (2D sxx syy sxy szz, 3D sxx syy szz sxy sxz syz), partners
+// (family size; 0: a detached particle). Without
 // any of the three strain keywords the columns start with strain volumetric vonmises.
 ComputeMPSStrain::ComputeMPSStrain(LAMMPS *lmp, int narg, char **arg)
     : Compute(lmp, narg, arg), pair(nullptr), plastic(nullptr), nmax(0), values(nullptr)
@@ -39,6 +40,8 @@ ComputeMPSStrain::ComputeMPSStrain(LAMMPS *lmp, int narg, char **arg)
       g = Group::plastic;
     else if (strcmp(arg[iarg], "stress") == 0)
       g = Group::stress;
+    else if (strcmp(arg[iarg], "partners") == 0)
+      g = Group::partners;
     else
       error->all(FLERR, "Unknown compute mps/strain keyword '{}'", arg[iarg]);
     for (Group h : groups)
@@ -149,6 +152,9 @@ void ComputeMPSStrain::compute_peratom()
           for (int k = 0; k < 6; k++) v[c++] = s[3 * pairs3[k][0] + pairs3[k][1]];
         break;
       }
+      case Group::partners:
+        v[c++] = pair->partners(i);
+        break;
       }
   }
 }

@@ -112,6 +112,53 @@ PairMPSElastoplastic::~PairMPSElastoplastic()
   memory->destroy(theta);
   memory->destroy(coef);
   if (fixref && modify->get_fix_by_id(FIX_ID)) modify->delete_fix(FIX_ID);
+  // the sort bin was ours, not the deck's: another pair style picks its own
+  if (sort_binsize > 0.0 && atom->userbinsize == sort_binsize) atom->userbinsize = 0.0;
+}
+
+// The particles of a type cannot fill more than the box around them grown by one spacing on
+// each axis. A mass far too large (the density given as the mass, without the l0^d factor)
+// would make l0, re and the ghost cutoff larger than the body, and LAMMPS would stop later in
+// its neighbour bins ("box size << cutoff") without naming the cause: catch it here, before
+// the neighbour lists, on every rank. A block of particles with the right mass fills exactly
+// that region, a jittered or curved body less; factor 1.5 leaves room for odd packings.
+void PairMPSElastoplastic::check_particle_volumes()
+{
+  const int ntypes = atom->ntypes, dim = domain->dimension;
+  std::vector<double> volume_sum(ntypes + 1, 0.0), lo(3 * (ntypes + 1), INFINITY),
+      hi(3 * (ntypes + 1), -INFINITY);
+  std::vector<bigint> count(ntypes + 1, 0);
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int t = atom->type[i];
+    const double m = atom->rmass ? atom->rmass[i] : atom->mass[t];
+    volume_sum[t] += m / materials[type_material[t]].density;
+    count[t]++;
+    for (int a = 0; a < dim; a++) {
+      lo[3 * t + a] = MIN(lo[3 * t + a], atom->x[i][a]);
+      hi[3 * t + a] = MAX(hi[3 * t + a], atom->x[i][a]);
+    }
+  }
+  MPI_Allreduce(MPI_IN_PLACE, volume_sum.data(), ntypes + 1, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(MPI_IN_PLACE, count.data(), ntypes + 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  MPI_Allreduce(MPI_IN_PLACE, lo.data(), 3 * (ntypes + 1), MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(MPI_IN_PLACE, hi.data(), 3 * (ntypes + 1), MPI_DOUBLE, MPI_MAX, world);
+  for (int t = 1; t <= ntypes; t++) {
+    if (count[t] == 0) continue;
+    const double l0 = type_spacing[t];
+    double region = 1.0;
+    for (int a = 0; a < dim; a++) region *= hi[3 * t + a] - lo[3 * t + a] + l0;
+    if (volume_sum[t] <= 1.5 * region) continue;
+    const auto &m = materials[type_material[t]];
+    error->all(FLERR,
+               "Type {} (material {}): the particle volumes m/rho of its {} particles add up to "
+               "{:.6g}, {:.3g} times the {:.6g} of the region they occupy (their bounding box "
+               "grown by l0 = (m/rho)^(1/{}) = {:.6g}): the {} too large. The mass of a particle "
+               "is rho * l0^{} (rho {:.6g} from the material file, l0 the lattice spacing), not "
+               "the density",
+               t, m.name, count[t], volume_sum[t], volume_sum[t] / region, region, dim, l0,
+               atom->rmass ? "per-atom masses are" : fmt::format("mass {:.6g} is", atom->mass[t]),
+               dim, m.density);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -410,6 +457,9 @@ void PairMPSElastoplastic::init_style()
   MPI_Allreduce(vmax.data(), all.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
   double remax = 0.0;
   for (int t = 1; t <= ntypes; t++) type_spacing[t] = std::pow(all[t], 1.0 / dim);
+  check_particle_volumes();
+  detached_in_run = 0;
+  detach_warning_at = 1;
   for (int i = 1; i <= ntypes; i++)
     for (int j = 1; j <= ntypes; j++) {
       const double l0 = MAX(type_spacing[i], type_spacing[j]);
@@ -432,6 +482,15 @@ void PairMPSElastoplastic::init_style()
   // Families reach as far as break_factor * re: ghosts must cover that plus the skin.
   const double ghost_range = break_factor * remax + neighbor->skin;
   if (comm->cutghostuser < ghost_range) comm->cutghostuser = ghost_range;
+
+  // LAMMPS sorts atoms in space (every 1000 steps by default) with bins of half the pair
+  // cutoff, but same-body pairs report none (families are not on the perpetual list), which
+  // turns sorting off. Half the family reach plus the skin is the bin LAMMPS would use, unless
+  // the deck chose one with atom_modify sort (or switched sorting off).
+  if (atom->sortfreq > 0 && (atom->userbinsize == 0.0 || atom->userbinsize == sort_binsize)) {
+    sort_binsize = 0.5 * (remax + neighbor->skin);
+    atom->userbinsize = sort_binsize;
+  }
 
   have_contact = contact_needs_velocity = contact_adhesion = false;
   for (int i = 1; i <= ntypes; i++)
@@ -597,6 +656,10 @@ void PairMPSElastoplastic::print_laws()
                    "min over types of l0 / (c + v)\n",
                    dtmin, vmax_all);
   if (adaptive_step) s += "  the time step is set by fix mps/dt\n";
+  if (sort_binsize > 0.0 && atom->userbinsize == sort_binsize)
+    s += fmt::format("  atoms sorted in space every {} steps with bins of {:.6g} (half of re + "
+                     "skin; atom_modify sort changes it)\n",
+                     atom->sortfreq, sort_binsize);
   utils::logmesg(lmp, s);
   if (above && !adaptive_step)
     error->warning(FLERR,
@@ -776,6 +839,35 @@ void PairMPSElastoplastic::collective_error(tagint bad_tag, const std::string &m
   error->all(FLERR, text);
 }
 
+int PairMPSElastoplastic::partners(int i) const
+{
+  return fixref && fixref->built ? fixref->npartner[i] : 0;
+}
+
+// A detached particle flies on as a free particle: it can leave a fixed box ("Lost atoms") or
+// spoil a measure of its body's extent, so say so, naming the lowest detached atom ID and its
+// position. Once per run, then again each time the run's count has doubled (collective).
+void PairMPSElastoplastic::warn_detached(bigint count, tagint first, const double *at)
+{
+  int mine[2] = {first > 0 ? static_cast<int>(first) : INT_MAX, comm->me}, lowest[2];
+  MPI_Allreduce(mine, lowest, 1, MPI_2INT, MPI_MINLOC, world);
+  double where[3] = {at[0], at[1], at[2]};
+  MPI_Bcast(where, 3, MPI_DOUBLE, lowest[1], world);
+  detached_in_run += count;
+  if (detached_in_run < detach_warning_at) return;
+  detach_warning_at = 2 * detached_in_run;
+  if (comm->me == 0)
+    error->warning(FLERR,
+                   "Step {}: {} particle{} detached from {} body ({} in this run; atom {} at "
+                   "{:.6g} {:.6g} {:.6g}): reached the failure strain or lost {} family. A "
+                   "detached particle flies on freely and can leave a fixed box or spoil "
+                   "measures of the body's extent (compute mps/strain partners finds them: "
+                   "doc/fix_mps_plastic.rst)",
+                   update->ntimestep, count, count > 1 ? "s" : "", count > 1 ? "their" : "its",
+                   detached_in_run, lowest[0], where[0], where[1], where[2],
+                   count > 1 ? "their" : "its");
+}
+
 // With a failure strain, a bonded particle that reached it is detached at the next step, not at
 // the next neighbour-list rebuild (one reduction per step, paid only with the keyword).
 bool PairMPSElastoplastic::failure_pending() const
@@ -850,7 +942,16 @@ void PairMPSElastoplastic::refresh_cache()
   const bool fresh = families_fresh;
   families_fresh = false;
   // coef's spare column carries the detach flags to the ghosts
-  while (family_geometry(fresh) > 0) {
+  bigint newly_detached = 0;
+  tagint first_detached = 0;
+  double first_at[3] = {0.0, 0.0, 0.0};
+  for (int n; (n = family_geometry(fresh)) > 0;) {
+    newly_detached += n;
+    for (int i = 0; i < nlocal; i++)
+      if (coef[i][ncoef] > 0.5 && (first_detached == 0 || atom->tag[i] < first_detached)) {
+        first_detached = atom->tag[i];
+        memcpy(first_at, atom->x[i], sizeof(first_at));
+      }
     forward_spare_column();
     bigint dropped = 0, all = 0;
     for (int i = 0; i < nlocal; i++) {
@@ -867,6 +968,7 @@ void PairMPSElastoplastic::refresh_cache()
     map_families();
   }
   cache_stamp = 1;
+  if (newly_detached > 0) warn_detached(newly_detached, first_detached, first_at);
 
   // particles of the fixed group: 1 = skip the force, 2 = also the stress (the whole family is
   // fixed, so no moving particle reads its coefficients, and they do not change). Valid for

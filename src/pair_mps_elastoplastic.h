@@ -60,6 +60,7 @@ class PairMPSElastoplastic : public Pair {
   void deformation_gradient(int i, double *F) const;
   void cauchy_stress(int i, double *sigma) const;
   double volumetric_strain(int i) const { return theta[i]; }
+  int partners(int i) const; // size of owned atom i's family (0: detached, a free particle)
   int material_of_type(int t) const { return type_material[t]; }
   const mps::Material &material(int m) const { return materials[m]; }
   // Stable time step at the positions and velocities of the last force evaluation on a step
@@ -175,6 +176,8 @@ class PairMPSElastoplastic : public Pair {
   std::string fixed_group;
   int fixed_groupbit;
   bigint nfixed;
+  double sort_binsize = 0.0; // the atom sort bin this style set (0: none)
+  bigint detached_in_run = 0, detach_warning_at = 1; // detached particles, next warning at
   unsigned char *frozen; // per owned atom: 0 moving, 1 fixed, 2 fixed with a fixed family
   bool frozen_valid;     // the kept coefficients of the frozen particles match the local order
 
@@ -191,6 +194,8 @@ class PairMPSElastoplastic : public Pair {
   void refresh_contacts();
   template <int D, bool EFLAG, bool VFLAG> void compute_contact();
   void print_laws();
+  void check_particle_volumes();
+  void warn_detached(bigint count, tagint first, const double *at);
   void detached_state(int i);
   void forward_spare_column();
   bool update_due(double max_distortion2) const;

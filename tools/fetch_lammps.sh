@@ -1,15 +1,28 @@
 #!/usr/bin/env bash
-# Fetch the LAMMPS 4Feb2025 source (Debian 13 source package) into a cache folder and unpack it.
+# Fetch a LAMMPS source release (a Debian source package) into a cache folder and unpack it.
 # The machine's apt configuration is left untouched: apt gets a private sources file and lists
 # folder, and the archive URI is taken from the Debian entry the machine already has.
-# Usage: tools/fetch_lammps.sh CACHE_DIR     -> prints the unpacked tree's path on stdout
+# Usage: tools/fetch_lammps.sh CACHE_DIR [VERSION]   -> prints the unpacked tree's path on stdout
+#   VERSION: 4Feb2025 (default; Debian 13 "trixie") or 4Jul2026 (Debian unstable "sid")
 set -euo pipefail
 
-cache=${1:?usage: fetch_lammps.sh CACHE_DIR}
-version=20250204+dfsg.1-2
-tarball=lammps_20250204+dfsg.1.orig.tar.xz
-sha256=3671165bd52fad36734e0a9136c5bc5ecb225e03988f8c89aa13366a8b53b1c7
-tree="$cache/lammps-4Feb2025"
+cache=${1:?usage: fetch_lammps.sh CACHE_DIR [VERSION]}
+release=${2:-4Feb2025}
+# release -> Debian suite, source package version, orig tarball, its sha256, top folder inside
+case $release in
+  4Feb2025)
+    suite=trixie version=20250204+dfsg.1-2 tarball=lammps_20250204+dfsg.1.orig.tar.xz
+    sha256=3671165bd52fad36734e0a9136c5bc5ecb225e03988f8c89aa13366a8b53b1c7
+    top=lammps-4Feb2025 ;;
+  4Jul2026)
+    suite=sid version=20260704+dfsg-2 tarball=lammps_20260704+dfsg.orig.tar.gz
+    sha256=cddbc45a047416bd48a4a0b87f24a5b61b3446982b74d18cafe619c22b17eb62
+    top='' ;; # this tarball has no top folder
+  *)
+    echo "fetch_lammps: unknown LAMMPS version '$release' (known: 4Feb2025, 4Jul2026)" >&2
+    exit 2 ;;
+esac
+tree="$cache/lammps-$release"
 
 log() { printf 'fetch_lammps: %s\n' "$*" >&2; }
 
@@ -30,22 +43,23 @@ if [ ! -f "$cache/$tarball" ] || ! echo "$sha256  $cache/$tarball" | sha256sum -
     uri=$(awk '$1=="deb" && $2 !~ /^\[/ && $2 ~ /\/debian$/ {print $2; exit}' /etc/apt/sources.list)
   fi
   [ -n "$uri" ] || { log "no Debian archive URI found in the machine's apt sources"; exit 1; }
-  apt_dir="$cache/apt"
+  apt_dir="$cache/apt-$suite"
   mkdir -p "$apt_dir/parts" "$apt_dir/lists/partial"
-  cat > "$apt_dir/parts/trixie-src.sources" <<SRC
+  cat > "$apt_dir/parts/$suite-src.sources" <<SRC
 Types: deb-src
 URIs: $uri
-Suites: trixie
+Suites: $suite
 Components: main
 Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg
 SRC
   opts=(-o Dir::Etc::SourceList=/dev/null -o "Dir::Etc::SourceParts=$apt_dir/parts"
-        -o "Dir::State::Lists=$apt_dir/lists" -o Acquire::Languages=none)
-  log "updating a private apt source list for trixie sources from $uri"
-  apt-get "${opts[@]}" update >&2
-  log "downloading lammps=$version source"
+        -o "Dir::State::Lists=$apt_dir/lists" -o Acquire::Languages=none
+        -o APT::Sandbox::User=root)
+  log "reading the $suite source index from $uri (private apt lists in $apt_dir)"
+  apt-get -qq "${opts[@]}" update >&2
+  log "downloading LAMMPS $release: source package lammps=$version ($tarball)"
   # The .dsc may be missing while the tarball is served: keep going, the checksum decides.
-  (cd "$cache" && apt-get "${opts[@]}" source --download-only "lammps=$version" >&2) || true
+  (cd "$cache" && apt-get -qq "${opts[@]}" source --download-only "lammps=$version" >&2) || true
   [ -f "$cache/$tarball" ] || { log "download of $tarball failed"; exit 1; }
   echo "$sha256  $cache/$tarball" | sha256sum -c --status \
     || { log "checksum mismatch for $tarball"; rm -f "$cache/$tarball"; exit 1; }
@@ -53,7 +67,11 @@ fi
 
 log "unpacking $tarball"
 tmp=$(mktemp -d "$cache/unpack.XXXXXX")
-tar -xJf "$cache/$tarball" -C "$tmp"
-mv "$tmp/lammps-4Feb2025" "$tree"
-rmdir "$tmp"
+tar -xf "$cache/$tarball" -C "$tmp"
+if [ -n "$top" ]; then
+  mv "$tmp/$top" "$tree"
+  rmdir "$tmp"
+else
+  mv "$tmp" "$tree"
+fi
 echo "$tree"

@@ -60,8 +60,10 @@ fail() {
 }
 
 echo "run_deck: in $scratch: $mpiexec --oversubscribe -np $np $lmp ${lmp_args[*]}"
-# No stdin: mpirun forwards it to rank 0 and would block on a CI runner's terminal.
-"$mpiexec" --oversubscribe -np "$np" "$lmp" "${lmp_args[@]}" </dev/null 2>&1 | tee screen.log
+# No stdin: mpirun forwards it to rank 0 and would block on a CI runner's terminal. A private
+# TMPDIR (isolate.sh): concurrent launchers must not share Open MPI's session directory.
+bash "$(dirname "$(realpath "$0")")/isolate.sh" "$mpiexec" --oversubscribe -np "$np" "$lmp" \
+  "${lmp_args[@]}" </dev/null 2>&1 | tee screen.log
 rc=${PIPESTATUS[0]}
 [ "$rc" -eq 0 ] || fail "lmp exited with status $rc"
 [ -f log.lammps ] || fail "lmp wrote no log.lammps"

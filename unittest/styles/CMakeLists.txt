@@ -24,6 +24,13 @@ target_compile_definitions(test_mps_styles PRIVATE
 set_target_properties(test_mps_styles PROPERTIES BUILD_RPATH "${LAMMPS_BINARY_DIR}")
 add_dependencies(test_mps_styles mpsplugin)
 
+# Every test that starts MPI (mpirun, or MPI_Init as a singleton in the serial tests) runs
+# through tools/isolate.sh: a private TMPDIR, so that tests started at the same instant do not
+# race on Open MPI's session directory. gtest_discover_tests runs tests (and the discovery)
+# through the target's CROSSCOMPILING_EMULATOR.
+set(MPS_ISOLATE bash ${PROJECT_SOURCE_DIR}/tools/isolate.sh)
+set_target_properties(test_mps_styles PROPERTIES CROSSCOMPILING_EMULATOR "${MPS_ISOLATE}")
+
 # As root, Open MPI refuses to start without these; harmless otherwise.
 set(MPS_MPI_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1)
 
@@ -40,7 +47,7 @@ foreach(np 2 4)
   if(np GREATER 2)
     set(extra --oversubscribe)
   endif()
-  set(run ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} ${extra} ${MPIEXEC_PREFLAGS}
+  set(run ${MPS_ISOLATE} ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} ${extra} ${MPIEXEC_PREFLAGS}
       $<TARGET_FILE:test_mps_styles> ${MPIEXEC_POSTFLAGS})
   set(names)
   set(filters)

@@ -4,6 +4,7 @@
 #include "compute.h"
 #include "domain.h"
 #include "input.h"
+#include "library.h"
 #include "modify.h"
 #include "update.h"
 #include "variable.h"
@@ -148,6 +149,7 @@ void MPSStyleTest::open(const std::string &logfile)
 
 void MPSStyleTest::close()
 {
+  if (lmp) command("plugin clear");
   delete lmp;
   lmp = nullptr;
 }
@@ -160,6 +162,11 @@ void MPSStyleTest::command(const std::string &line)
 void MPSStyleTest::commands(const std::vector<std::string> &lines)
 {
   for (const auto &line : lines) command(line);
+}
+
+bool MPSStyleTest::plugins_persist() const
+{
+  return lammps_version(lmp) >= PLUGINS_PERSIST_SINCE;
 }
 
 void MPSStyleTest::load_plugin()

@@ -58,6 +58,11 @@ class MPSStyleTest : public ::testing::Test {
   void command(const std::string &line);
   void commands(const std::vector<std::string> &lines);
   void load_plugin();
+  // LAMMPS 12Jun2025 and later keep loaded plugins across `clear` and new instances (and
+  // restore them there); earlier versions unload them. close() unloads them in both, so that
+  // every test starts without the plugin.
+  static constexpr int PLUGINS_PERSIST_SINCE = 20250612;
+  bool plugins_persist() const;
   static std::string copper(); // "<potentials>/copper.mps Cu_OFHC"
 
   // (nx+1) x (ny+1) square lattice (2D) or (nx+1) x (ny+1) x (nz+1) cubic lattice (3D) of

@@ -244,18 +244,55 @@ TEST_F(MPSDeckInputErrors, AtomStyleSphereUsesPerAtomMass)
 }
 
 // Without 'set ... mass' every sphere weighs 4/3 pi (d/2)^3 rho with LAMMPS's defaults (d 1,
-// rho 1): l0 = (m / rho)^(1/2) comes out 7.6 times the 1 mm lattice, and the check of the
-// nearest partner against l0 / 2 stops the run instead of letting the family cover the block.
+// rho 1): l0 = (m / rho)^(1/2) comes out 7.6 times the 1 mm lattice. The 49 particle volumes
+// then add up to 15 times the region they occupy, which stops the run before the neighbour
+// lists.
 TEST_F(MPSDeckInputErrors, AtomStyleSphereWithoutMasses)
 {
   commands({"units si", "dimension 2", "boundary s s p", "atom_style sphere",
             "atom_modify map array", "lattice sq " + num(L0), "region box block 0 6 0 6 -0.5 0.5",
             "create_box 1 box", "create_atoms 1 box"});
   set_pair("tensor plane_strain");
-  EXPECT_LAMMPS_ERROR("Atoms [0-9]+ and [0-9]+ of body 1 are 0.001 apart, less than half the "
-                      "particle spacing l0 = \\(m/rho\\)\\^\\(1/d\\) = 0.00764443: the particles "
-                      "overlap, or the mass does not match the lattice",
+  EXPECT_LAMMPS_ERROR("Type 1 \\(material Cu_OFHC\\): the particle volumes m/rho of its 49 "
+                      "particles add up to 0.00286343, 15.4 times the 0.000186171 of the region "
+                      "they occupy \\(their bounding box grown by l0 = \\(m/rho\\)\\^\\(1/2\\) = "
+                      "0.00764443\\): the per-atom masses are too large",
                       command("run 0"));
+}
+
+// A mass twice rho l0^2 on a 20 x 10 block: the volumes add up to 1.9 times the region.
+TEST_F(MPSDeckInputErrors, MassTwiceTheLatticeValue)
+{
+  commands({"units si", "dimension 2", "boundary s s p", "atom_style atomic",
+            "atom_modify map array", "lattice sq " + num(L0), "region box block 0 20 0 10 -0.5 0.5",
+            "create_box 1 box", "create_atoms 1 box", "mass 1 " + num(2 * RHO_CU * L0 * L0)});
+  set_pair("tensor plane_strain");
+  EXPECT_LAMMPS_ERROR("its 231 particles add up to 0.000462, 1.89 times the 0.000244426 of the "
+                      "region they occupy",
+                      command("run 0"));
+}
+
+// The density given as the mass (the l0^d factor forgotten): l0 comes out 1 m for a 1 mm
+// lattice. The style stops before the neighbour lists, where LAMMPS would stop with "Cannot use
+// neighbor bins - box size << cutoff", naming the type, the mass and the rule.
+TEST_F(MPSDeckInputErrors, MassGivenAsTheDensity)
+{
+  for (int dim : {2, 3}) {
+    const std::string box = dim == 2 ? "region box block 0 20 0 10 -0.5 0.5"
+                                     : "region box block 0 8 0 8 0 8";
+    commands({"units si", "dimension " + std::to_string(dim),
+              dim == 2 ? "boundary s s p" : "boundary s s s", "atom_style atomic",
+              "atom_modify map array", std::string(dim == 2 ? "lattice sq " : "lattice sc ") + num(L0),
+              box, "create_box 1 box", "create_atoms 1 box", "mass 1 8960"});
+    set_pair(dim == 2 ? "tensor plane_strain" : "tensor 3d");
+    EXPECT_LAMMPS_ERROR("Type 1 \\(material Cu_OFHC\\): the particle volumes m/rho of its [0-9]+ "
+                        "particles add up to .* the mass 8960 is too large. The mass of a "
+                        "particle is rho \\* l0\\^" + std::to_string(dim) + " \\(rho 8960 from "
+                        "the material file, l0 the lattice spacing\\), not the density",
+                        command("run 0"));
+    open();
+    load_plugin();
+  }
 }
 
 TEST_F(MPSDeckInputErrors, UnitsLj)

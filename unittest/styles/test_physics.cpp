@@ -459,3 +459,42 @@ TEST_F(MPSFracture, FailureStrainDetaches)
   EXPECT_LT(evaluate("c_cp[3]"), static_cast<double>(natoms()));
   EXPECT_TRUE(std::isfinite(evaluate("pe")));
 }
+
+// Detached particles fly on freely: the run says so, once and then each time the run's count
+// has doubled, naming the lowest detached atom and where it is; compute mps/strain partners is
+// 0 for them (and the family size for the others), so a dynamic group can leave them out.
+TEST_F(MPSFracture, DetachingWarnsAndPartnersFindsThem)
+{
+  const std::string log = temp_path("detach.log");
+  open(log);
+  load_plugin();
+  make_2d_block(12, 8);
+  set_pair("tensor plane_strain");
+  commands({"fix plast all mps/plastic hardening curve failure 0.02",
+            "compute cp all pair mps/elastoplastic", "compute fam all mps/strain vonmises partners",
+            "variable attached atom c_fam[2]>0", "compute nattached all reduce sum v_attached",
+            "compute pmin all reduce min c_fam[2]", "compute pmax all reduce max c_fam[2]",
+            "thermo_style custom step c_cp[3] c_nattached", "thermo 50",
+            "region top block INF INF " + num(4.5 * L0) + " INF INF INF units box",
+            "group top region top", "velocity top set 100 0 0 units box", "fix 1 all nve",
+            "timestep 2e-8", "run 200"});
+  const double detached = evaluate("c_cp[3]");
+  ASSERT_GT(detached, 0.0);
+  EXPECT_EQ(evaluate("c_nattached"), natoms() - detached) << "partners 0 exactly for the detached";
+  EXPECT_EQ(evaluate("c_pmin"), 0.0);
+  EXPECT_GE(evaluate("c_pmax"), 8.0) << "re 3 l0 in 2D: at least 8 partners inside the block";
+  close();
+  const std::string text = read_text_file(log);
+  remove_file(log);
+  EXPECT_THAT(text, ::testing::ContainsRegex(
+                        "WARNING: Step [0-9]+: [0-9]+ particles? detached from (its|their) body "
+                        "\\([0-9]+ in this run; atom [0-9]+ at [-0-9.e]+ [-0-9.e]+ [-0-9.e]+\\): "
+                        "reached the failure strain or lost (its|their) family"));
+  // at most one warning per doubling of the count
+  size_t n = 0;
+  for (size_t at = text.find("detached from"); at != std::string::npos;
+       at = text.find("detached from", at + 1))
+    n++;
+  EXPECT_GE(n, 1u);
+  EXPECT_LE(n, static_cast<size_t>(std::log2(detached)) + 1);
+}

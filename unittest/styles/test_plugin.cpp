@@ -48,11 +48,32 @@ TEST_F(MPSPlugin, LoadRegistersAllStyles)
   EXPECT_NO_THROW(set_pair("tensor plane_strain"));
 }
 
-TEST_F(MPSPlugin, DeletingTheInstanceUnloads)
+// LAMMPS before 12Jun2025 unloads every plugin when an instance is deleted; from 12Jun2025 on,
+// loaded plugins outlive the instance and every new instance restores them.
+TEST_F(MPSPlugin, NewInstanceUnloadsOrRestoresByVersion)
 {
   load_plugin();
   EXPECT_EQ(lammps_plugin_count(), static_cast<int>(mps_styles.size()));
+  const bool persist = plugins_persist();
+  delete lmp; // not close(): that unloads the plugins first
+  lmp = nullptr;
   open();
+  make_2d_block(4, 4);
+  if (persist) {
+    EXPECT_EQ(loaded_styles(), mps_styles);
+    EXPECT_NO_THROW(set_pair("tensor plane_strain"));
+  } else {
+    EXPECT_EQ(lammps_plugin_count(), 0);
+    EXPECT_LAMMPS_ERROR("Unrecognized pair style 'mps/elastoplastic'",
+                        command("pair_style mps/elastoplastic tensor plane_strain"));
+  }
+}
+
+// `plugin clear` unloads the styles in every LAMMPS version.
+TEST_F(MPSPlugin, PluginClearUnloads)
+{
+  load_plugin();
+  command("plugin clear");
   EXPECT_EQ(lammps_plugin_count(), 0);
   make_2d_block(4, 4);
   EXPECT_LAMMPS_ERROR("Unrecognized pair style 'mps/elastoplastic'",

@@ -2,12 +2,17 @@
 
 #include "mps_fixture.h"
 
+#include "library.h"
+#include "atom.h"
+#include <mpi.h>
+
 #include <cmath>
 #include <regex>
 
 using namespace mpstest;
 using ::testing::ContainsRegex;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace {
 
@@ -62,10 +67,13 @@ TEST_P(MPSRestart, RoundTripContinuesTheRun)
   EXPECT_LE(max_abs_difference(a, b), 1e-12 * scale) << "new instance";
   EXPECT_LE(max_abs_difference(a_force, forces()), 1e-12 * max_norm(a_force)) << "new instance";
 
-  // clear unloads the plugin too
+  // clear unloads the plugin before LAMMPS 12Jun2025 and keeps it after (load is then a no-op)
   command("clear");
-  EXPECT_LAMMPS_ERROR("Unrecognized pair style 'mps/elastoplastic'",
-                      command("pair_style mps/elastoplastic tensor plane_strain"));
+  if (plugins_persist())
+    EXPECT_GT(lammps_plugin_count(), 0);
+  else
+    EXPECT_LAMMPS_ERROR("Unrecognized pair style 'mps/elastoplastic'",
+                        command("pair_style mps/elastoplastic tensor plane_strain"));
   load_plugin();
   command("read_restart " + restart);
   styles();
@@ -197,6 +205,52 @@ TEST_P(MPSLog, WarnsWhenTheTimeStepExceedsTheEstimate)
   EXPECT_EQ(count(text, exceeds), 1);
   EXPECT_THAT(text, ContainsRegex("WARNING: Time step 1e-0?6 exceeds the mps/elastoplastic stable "
                                   "estimate [0-9.e-]+"));
+}
+
+// LAMMPS sorts atoms in space with bins of half the pair cutoff; same-body pairs report none,
+// so the style gives it half of re + skin instead of letting LAMMPS turn sorting off. A bin the
+// deck chose, or sorting switched off, is left alone.
+TEST_P(MPSLog, GivesLAMMPSASortBin)
+{
+  const std::string pair = "pair_style mps/elastoplastic " + style() + " re 3.0";
+  std::string text = log_of({pair, "pair_coeff * * " + copper(), "run 0"});
+  EXPECT_THAT(text, HasSubstr("atoms sorted in space every 1000 steps with bins of 0.002 "));
+  EXPECT_THAT(text, Not(HasSubstr("Atom sorting therefore disabled")));
+  text = log_of({"atom_modify sort 500 0.0042", pair, "pair_coeff * * " + copper(), "run 0"});
+  EXPECT_THAT(text, Not(HasSubstr("atoms sorted in space")));
+  text = log_of({"atom_modify sort 0 0.0", pair, "pair_coeff * * " + copper(), "run 0"});
+  EXPECT_THAT(text, Not(HasSubstr("atoms sorted in space")));
+}
+
+// Sorting reorders the atoms of a rank; every family and contact sum runs in atom-ID order, so
+// a run sorted every 50 steps (neighbour lists rebuilt every 10) ends bitwise where the
+// unsorted run does.
+TEST_P(MPSLog, SortingDoesNotChangeTheRun)
+{
+  std::vector<Vec3> x[2];
+  bool reordered[2] = {false, false};
+  for (int sorted = 0; sorted < 2; sorted++) {
+    open();
+    load_plugin();
+    command(sorted ? "atom_modify sort 50 0.0" : "atom_modify sort 0 0.0");
+    if (GetParam().dim == 2)
+      make_2d_block(12, 8);
+    else
+      make_3d_block(6, 6, 6);
+    commands({"pair_style mps/elastoplastic " + style(), "pair_coeff * * " + copper(),
+              "neighbor " + num(0.3 * L0) + " bin", "neigh_modify every 10 delay 0 check no",
+              "velocity all create 2e19 31337 loop geom", "fix 1 all nve", "timestep 2e-8",
+              "run 300"});
+    x[sorted] = positions();
+    // the block was read in ID order: sorting into bins of 2 l0 changes the local order
+    int mine = 0, any = 0;
+    for (int i = 1; i < lmp->atom->nlocal; i++) mine |= lmp->atom->tag[i] < lmp->atom->tag[i - 1];
+    MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    reordered[sorted] = any;
+  }
+  EXPECT_FALSE(reordered[0]);
+  EXPECT_TRUE(reordered[1]) << "sorting did not reorder the atoms: the test compares nothing";
+  EXPECT_EQ(max_abs_difference(x[0], x[1]), 0.0);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -114,3 +114,13 @@ set_tests_properties(tools.deck.detects_dump_mismatch PROPERTIES PASS_REGULAR_EX
                      "run_deck: FAIL: lj_tiny.dump differs from [^ ]*ref.dump \\(mps_dump_compare status 1\\)")
 set_tests_properties(tools.deck.detects_log_mismatch PROPERTIES
                      PASS_REGULAR_EXPRESSION "run_deck: FAIL: log.lammps does not match /on 3 procs/")
+
+# Launcher stress test: 3 rounds of 24 mpiruns (1 and 2 ranks) started at the same instant, each
+# round from an empty temporary base as on a fresh machine; every launch must succeed and leave
+# nothing behind (tools/isolate.sh, doc/testing.md). RUN_SERIAL: it loads the machine on purpose.
+add_test(NAME tools.mpirun_stress
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpirun_stress.sh
+                 ${PROJECT_SOURCE_DIR}/tools/isolate.sh ${MPIEXEC_EXECUTABLE} ${LAMMPS_EXECUTABLE}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/decks/in.lj_tiny 3 24)
+set_tests_properties(tools.mpirun_stress PROPERTIES LABELS "tools;mpi" TIMEOUT 300 RUN_SERIAL ON
+                     PASS_REGULAR_EXPRESSION "mpirun_stress: 72 launches in 3 rounds, 0 failed, 0 rounds left")
