@@ -938,20 +938,15 @@ void PairMPSElastoplastic::refresh_cache()
     volume[i] = m / materials[type_material[type[i]]].density;
   }
 
+  // which particles had bonds before this refresh: those left with none are newly detached
+  // (flagged below, or every bond stretched beyond break or lost to detached partners)
+  had_bonds.assign(nlocal, 0);
+  for (int i = 0; i < nlocal; i++) had_bonds[i] = fixref->npartner[i] > 0;
   map_families();
   const bool fresh = families_fresh;
   families_fresh = false;
   // coef's spare column carries the detach flags to the ghosts
-  bigint newly_detached = 0;
-  tagint first_detached = 0;
-  double first_at[3] = {0.0, 0.0, 0.0};
-  for (int n; (n = family_geometry(fresh)) > 0;) {
-    newly_detached += n;
-    for (int i = 0; i < nlocal; i++)
-      if (coef[i][ncoef] > 0.5 && (first_detached == 0 || atom->tag[i] < first_detached)) {
-        first_detached = atom->tag[i];
-        memcpy(first_at, atom->x[i], sizeof(first_at));
-      }
+  while (family_geometry(fresh) > 0) {
     forward_spare_column();
     bigint dropped = 0, all = 0;
     for (int i = 0; i < nlocal; i++) {
@@ -968,7 +963,19 @@ void PairMPSElastoplastic::refresh_cache()
     map_families();
   }
   cache_stamp = 1;
-  if (newly_detached > 0) warn_detached(newly_detached, first_detached, first_at);
+  bigint newly_detached = 0, all_detached = 0;
+  tagint first_detached = 0;
+  double first_at[3] = {0.0, 0.0, 0.0};
+  for (int i = 0; i < nlocal; i++)
+    if (had_bonds[i] && fixref->npartner[i] == 0) {
+      newly_detached++;
+      if (first_detached == 0 || atom->tag[i] < first_detached) {
+        first_detached = atom->tag[i];
+        memcpy(first_at, atom->x[i], sizeof(first_at));
+      }
+    }
+  MPI_Allreduce(&newly_detached, &all_detached, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (all_detached > 0) warn_detached(all_detached, first_detached, first_at);
 
   // particles of the fixed group: 1 = skip the force, 2 = also the stress (the whole family is
   // fixed, so no moving particle reads its coefficients, and they do not change). Valid for
@@ -1027,7 +1034,8 @@ int PairMPSElastoplastic::family_geometry(bool fresh)
   const tagint *tag = atom->tag;
   const bool periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
   const double failure = plastic ? plastic->failure_strain : 0.0;
-  tagint bad = 0;
+  tagint bad = 0, renumbered = 0, renumbered_partner = 0;
+  double renumbered_distance = 0.0;
   std::string message;
   int detach = 0;
   if (fixref->fref) invert_fref();
@@ -1046,8 +1054,13 @@ int PairMPSElastoplastic::family_geometry(bool fresh)
       const double r0 = std::sqrt(r2);
       // stored in single precision (half the bytes of the largest per-partner array): every sum
       // uses the stored value, so the operators stay exact and the forces an exact gradient
-      cache_w[c] = static_cast<float>(mps::weight(
-          weight_kind, fixref->fref ? initial_distance(i, j, X) : r0, re_pair[itype][type[j]]));
+      const double d0 = fixref->fref ? initial_distance(i, j, X) : r0;
+      const double re = re_pair[itype][type[j]];
+      cache_w[c] = static_cast<float>(mps::weight(weight_kind, d0, re));
+      // a partner found within re can only lie beyond it if the IDs it is known by now belong
+      // to other particles (IDs renumbered after the families were built)
+      if (d0 > (1.0 + 1e-9) * re && std::isfinite(d0) && (renumbered == 0 || tag[i] < renumbered))
+        renumbered = tag[i], renumbered_partner = tag[j], renumbered_distance = d0 / re;
       const double w = cache_w[c];
       if (cache_r0) cache_r0[c] = r0;
       sum_w += w;
@@ -1083,6 +1096,13 @@ int PairMPSElastoplastic::family_geometry(bool fresh)
     coef[i][ncoef] = bonded && (!ok || failed) ? 1.0 : 0.0;
     if (coef[i][ncoef] > 0.5) detach++;
   }
+  collective_error(renumbered,
+                   renumbered == 0 ? std::string() : fmt::format("Atom {}'s family partner {} lies {:.4g} re from it in the "
+                               "reference configuration, where every partner lies within re: "
+                               "the atom IDs changed after the families were built "
+                               "(delete_atoms renumbers them unless given 'compress no', "
+                               "reset_atoms id renumbers them). Families are kept by atom ID",
+                               renumbered, renumbered_partner, renumbered_distance));
   collective_error(bad, message);
   int all = 0;
   MPI_Allreduce(&detach, &all, 1, MPI_INT, MPI_SUM, world);

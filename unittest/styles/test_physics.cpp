@@ -483,6 +483,10 @@ TEST_F(MPSFracture, DetachingWarnsAndPartnersFindsThem)
   EXPECT_EQ(evaluate("c_nattached"), natoms() - detached) << "partners 0 exactly for the detached";
   EXPECT_EQ(evaluate("c_pmin"), 0.0);
   EXPECT_GE(evaluate("c_pmax"), 8.0) << "re 3 l0 in 2D: at least 8 partners inside the block";
+  // the detached particles deleted between runs (keeping the IDs): the run goes on
+  commands({"variable free atom c_fam[2]==0", "group gone variable free",
+            "delete_atoms group gone compress no", "run 50"});
+  EXPECT_EQ(static_cast<double>(natoms()), evaluate("c_nattached"));
   close();
   const std::string text = read_text_file(log);
   remove_file(log);
@@ -497,4 +501,20 @@ TEST_F(MPSFracture, DetachingWarnsAndPartnersFindsThem)
     n++;
   EXPECT_GE(n, 1u);
   EXPECT_LE(n, static_cast<size_t>(std::log2(detached)) + 1);
+}
+
+// Families are kept by atom ID: deleting particles with delete_atoms's default 'compress yes'
+// renumbers the rest, and every family would silently point at other particles. The next
+// refresh finds partners beyond re in the reference configuration and stops.
+TEST_F(MPSFracture, RenumberedIDsStopTheRun)
+{
+  make_2d_block(12, 8);
+  set_pair("tensor plane_strain");
+  commands({"fix 1 all nve", "timestep 2e-8", "run 10",
+            "region corner block INF " + num(0.5 * L0) + " INF " + num(0.5 * L0) + " INF INF units box",
+            "delete_atoms region corner"});
+  EXPECT_LAMMPS_ERROR("Atom [0-9]+'s family partner [0-9]+ lies [0-9.]+ re from it in the reference "
+                      "configuration, where every partner lies within re: the atom IDs changed "
+                      "after the families were built",
+                      command("run 10"));
 }
