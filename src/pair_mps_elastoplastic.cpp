@@ -116,8 +116,8 @@ PairMPSElastoplastic::~PairMPSElastoplastic()
   if (sort_binsize > 0.0 && atom->userbinsize == sort_binsize) atom->userbinsize = 0.0;
 }
 
-// The particles of a type cannot fill more than the box around them grown by one spacing on
-// each axis. A mass far too large (the density given as the mass, without the l0^d factor)
+// The particles of a type, as the families are built from them, cannot fill more than the box
+// around them grown by one spacing on each axis. A mass far too large (the density given as the mass, without the l0^d factor)
 // would make l0, re and the ghost cutoff larger than the body, and LAMMPS would stop later in
 // its neighbour bins ("box size << cutoff") without naming the cause: catch it here, before
 // the neighbour lists, on every rank. A block of particles with the right mass fills exactly
@@ -457,7 +457,6 @@ void PairMPSElastoplastic::init_style()
   MPI_Allreduce(vmax.data(), all.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
   double remax = 0.0;
   for (int t = 1; t <= ntypes; t++) type_spacing[t] = std::pow(all[t], 1.0 / dim);
-  check_particle_volumes();
   detached_in_run = 0;
   detach_warning_at = 1;
   for (int i = 1; i <= ntypes; i++)
@@ -536,6 +535,8 @@ void PairMPSElastoplastic::init_style()
     fixref =
         dynamic_cast<FixMPSReference *>(modify->add_fix(fmt::format("{} all {}", FIX_ID, FIX_ID)));
   cache_stamp = -1;
+  // on the configuration the families are built from (later runs may compress the body)
+  if (!fixref->built) check_particle_volumes();
 
   if (plastic && form == Formulation::pairwise) fixref->set_pair_values(2);
   if (update_threshold > 0.0) fixref->enable_fref();

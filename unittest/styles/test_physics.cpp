@@ -473,6 +473,7 @@ TEST_F(MPSFracture, DetachingWarnsAndPartnersFindsThem)
   commands({"fix plast all mps/plastic hardening curve failure 0.02",
             "compute cp all pair mps/elastoplastic", "compute fam all mps/strain vonmises partners",
             "variable attached atom c_fam[2]>0", "compute nattached all reduce sum v_attached",
+            "group body dynamic all var attached every 10", "variable nbody equal count(body)",
             "compute pmin all reduce min c_fam[2]", "compute pmax all reduce max c_fam[2]",
             "thermo_style custom step c_cp[3] c_nattached", "thermo 50",
             "region top block INF INF " + num(4.5 * L0) + " INF INF INF units box",
@@ -481,6 +482,7 @@ TEST_F(MPSFracture, DetachingWarnsAndPartnersFindsThem)
   const double detached = evaluate("c_cp[3]");
   ASSERT_GT(detached, 0.0);
   EXPECT_EQ(evaluate("c_nattached"), natoms() - detached) << "partners 0 exactly for the detached";
+  EXPECT_EQ(evaluate("v_nbody"), natoms() - detached) << "the dynamic group of attached ones";
   EXPECT_EQ(evaluate("c_pmin"), 0.0);
   EXPECT_GE(evaluate("c_pmax"), 8.0) << "re 3 l0 in 2D: at least 8 partners inside the block";
   // the detached particles deleted between runs (keeping the IDs): the run goes on

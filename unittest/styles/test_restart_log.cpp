@@ -228,7 +228,7 @@ TEST_P(MPSLog, GivesLAMMPSASortBin)
 TEST_P(MPSLog, SortingDoesNotChangeTheRun)
 {
   std::vector<Vec3> x[2];
-  bool reordered[2] = {false, false};
+  std::vector<LAMMPS_NS::tagint> order[2]; // this rank's atom IDs in local order
   for (int sorted = 0; sorted < 2; sorted++) {
     open();
     load_plugin();
@@ -242,14 +242,12 @@ TEST_P(MPSLog, SortingDoesNotChangeTheRun)
               "velocity all create 2e19 31337 loop geom", "fix 1 all nve", "timestep 2e-8",
               "run 300"});
     x[sorted] = positions();
-    // the block was read in ID order: sorting into bins of 2 l0 changes the local order
-    int mine = 0, any = 0;
-    for (int i = 1; i < lmp->atom->nlocal; i++) mine |= lmp->atom->tag[i] < lmp->atom->tag[i - 1];
-    MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-    reordered[sorted] = any;
+    order[sorted].assign(lmp->atom->tag, lmp->atom->tag + lmp->atom->nlocal);
   }
-  EXPECT_FALSE(reordered[0]);
-  EXPECT_TRUE(reordered[1]) << "sorting did not reorder the atoms: the test compares nothing";
+  // the same decomposition, so the same atoms per rank: sorting must have changed their order
+  int mine = order[0] != order[1], any = 0;
+  MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  EXPECT_TRUE(any) << "sorting did not reorder the atoms: the test compares nothing";
   EXPECT_EQ(max_abs_difference(x[0], x[1]), 0.0);
 }
 

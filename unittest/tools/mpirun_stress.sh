@@ -10,7 +10,7 @@
 # MPS_ISOLATE=0 launches them all in one shared TMPDIR instead (the old behaviour), to measure
 # how often the race hits without isolation.
 set -uo pipefail
-isolate=${1:?usage} mpiexec=${2:?usage} lmp=${3:?usage} deck=${4:?usage}
+isolate=$(realpath "${1:?usage}") mpiexec=${2:?usage} lmp=${3:?usage} deck=${4:?usage}
 rounds=${5:-3} launches=${6:-24}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
 
