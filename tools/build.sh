@@ -33,7 +33,8 @@ cmake -S "$here" -B "$here/build" -D "LAMMPS_SOURCE_DIR=$LAMMPS_SOURCE_DIR" \
   -D "LAMMPS_BINARY_DIR=$LAMMPS_BINARY_DIR" -D "MPS_CACHE_DIR=$cache" \
   -D "MPS_LAMMPS_VERSION=$version" >"$here/build/configure.log" 2>&1 \
   || { tail -40 "$here/build/configure.log"; say "configure failed (log: build/configure.log)"; exit 1; }
-if ! cmake --build "$here/build" -j "$(nproc)" >"$here/build/build.log" 2>&1; then
+source "$here/tools/progress.sh"
+if ! build_with_progress build "$here/build/build.log" cmake --build "$here/build" -j "$(nproc)"; then
   grep -E "error|Error" "$here/build/build.log" | head -40
   say "compiling failed (log: build/build.log)"
   exit 1

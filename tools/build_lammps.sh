@@ -37,20 +37,10 @@ cmake -S "$tree/cmake" -B "$build" "${options[@]}" >"$build/configure.log" 2>&1 
   || { tail -30 "$build/configure.log" >&2; exit 1; }
 printf 'build_lammps: compiling LAMMPS with %s jobs, about %s on 2 cores (log: %s/build.log)\n' \
   "$jobs" "7 min" "$build" >&2
-# One line per 10 % of make's progress, with the elapsed time and a linear estimate of the rest.
 start=$SECONDS
-next=10
-while IFS= read -r line; do
-  printf '%s\n' "$line" >>"$build/build.log"
-  if [[ $line =~ ^\[\ *([0-9]+)%\] ]] && [ "${BASH_REMATCH[1]}" -ge "$next" ]; then
-    pct=${BASH_REMATCH[1]} spent=$((SECONDS - start))
-    printf 'build_lammps: %3d %% after %d min %02d s (about %d min left)\n' "$pct" \
-      $((spent / 60)) $((spent % 60)) $(((spent * (100 - pct) / pct + 59) / 60)) >&2
-    next=$((pct / 10 * 10 + 10))
-  fi
-done < <(cmake --build "$build" -j "$jobs" 2>&1; echo "build_lammps: exit status $?")
-status=$(tail -1 "$build/build.log" | sed -n 's/^build_lammps: exit status //p')
-[ "$status" = 0 ] || { tail -30 "$build/build.log" >&2; exit 1; }
+source "$(dirname "$0")/progress.sh"
+build_with_progress build_lammps "$build/build.log" cmake --build "$build" -j "$jobs" \
+  || { tail -30 "$build/build.log" >&2; exit 1; }
 touch "$build/.mps-build-ok"
 printf 'build_lammps: LAMMPS %s built in %d min %02d s\n' "$version" $(((SECONDS - start) / 60)) \
   $(((SECONDS - start) % 60)) >&2
