@@ -33,12 +33,18 @@ inline double penalty_force(const ContactLaw &c, double r, double &energy)
   return c.stiffness * dc * (dc / r - 1.0);
 }
 
-// Linear-softening cohesion of a bonded pair: peak force at r = d_c, zero at d_c + range.
+// Linear-softening cohesion of a bonded pair: peak force at r = d_c, zero at d_c + range. The
+// energy is the work of that force from r to the end of the range: -F R / 2 at d_c, and the
+// same constant inside d_c, where the penalty alone acts, so that it is continuous.
 inline double cohesive_force(const ContactLaw &c, double r, double &energy)
 {
   const double s = r - c.distance;
-  if (s < 0.0 || s >= c.bond_range || c.bond_force <= 0.0) {
+  if (c.bond_force <= 0.0 || s >= c.bond_range) {
     energy = 0.0;
+    return 0.0;
+  }
+  if (s < 0.0) {
+    energy = -0.5 * c.bond_force * c.bond_range;
     return 0.0;
   }
   const double fr = 1.0 - s / c.bond_range;
@@ -46,7 +52,8 @@ inline double cohesive_force(const ContactLaw &c, double r, double &energy)
   return c.bond_force * fr;
 }
 
-// Total contact force on i. alpha_i, alpha_j: equivalent plastic strains (bonding criterion).
+// Total contact force on i. alpha_max: the larger equivalent plastic strain of the two
+// particles (bonding criterion). dv enters the force only with damping or friction.
 template <int D>
 inline void contact_force(const ContactLaw &c, const double *dx, const double *dv, double r,
                           double alpha_max, double *f, double &energy)
@@ -65,8 +72,10 @@ inline void contact_force(const ContactLaw &c, const double *dx, const double *d
   double vn = 0.0;
   for (int a = 0; a < D; a++) vn += dv[a] * e[a];
   const bool touching = r < c.distance;
-  // damping only while touching, so it cannot hold separating bodies together
-  const double fd = touching ? c.damping * vn : 0.0;
+  // damping only while touching (r < d_c), so it cannot hold bodies together once they have
+  // parted (while touching, it can exceed the penalty of a fast separation); without damping
+  // the velocities do not enter at all (0 * vn is NaN for a NaN velocity)
+  const double fd = touching && c.damping > 0.0 ? c.damping * vn : 0.0;
   for (int a = 0; a < D; a++) f[a] = (-fn + fd) * e[a];
   if (touching && c.friction > 0.0 && fn > 0.0) {
     double vt[D], vt2 = 0.0;
