@@ -6,6 +6,7 @@
 
 #include "fix_mps_plastic.h"
 #include "fix_mps_reference.h"
+#include "mps_contact.h"
 #include "kernel/hyperelastic.h"
 #include "kernel/j2.h"
 #include "kernel/pairwise.h"
@@ -53,9 +54,8 @@ PairMPSElastoplastic::PairMPSElastoplastic(LAMMPS *lmp)
     : Pair(lmp), form(Formulation::tensor), kin(mps::Kinematics::three_d),
       weight_kind(mps::WeightKind::standard), re_factor(DEFAULT_RE), re_length(0.0),
       alpha_hourglass(DEFAULT_HOURGLASS), break_factor(DEFAULT_BREAK), update_threshold(0.0),
-      nupdates(0), have_contact(false), contact_settings(nullptr), contact(nullptr),
-      contact_needs_velocity(false), contact_adhesion(false), contact_offset(nullptr),
-      contact_j(nullptr), contact_capacity(0), type_material(nullptr), type_body(nullptr),
+      nupdates(0), have_contact(false), contact_model(new MPSContact(lmp)),
+      type_material(nullptr), type_body(nullptr),
       type_spacing(nullptr), local_limit{INFINITY, 1.0, 0}, step_factor(-1.0), setup_estimate(0.0),
       measuring(false), limit_every(1), limit_due(true), adaptive_step(false), warned_step(false),
       re_pair(nullptr), fixref(nullptr), plastic(nullptr), list_family(nullptr), nmax_cache(0),
@@ -91,13 +91,7 @@ PairMPSElastoplastic::~PairMPSElastoplastic()
     memory->destroy(type_body);
     memory->destroy(type_spacing);
     memory->destroy(re_pair);
-    delete[] contact_settings[0];
-    delete[] contact_settings;
-    delete[] contact[0];
-    delete[] contact;
   }
-  memory->destroy(contact_offset);
-  memory->destroy(contact_j);
   memory->destroy(cache_offset);
   memory->destroy(frozen);
   memory->destroy(cache_j);
@@ -259,14 +253,7 @@ void PairMPSElastoplastic::coeff(int narg, char **arg)
     memory->create(type_body, n + 1, "pair:type_body");
     memory->create(type_spacing, n + 1, "pair:type_spacing");
     memory->create(re_pair, n + 1, n + 1, "pair:re_pair");
-    contact_settings = new ContactSettings *[n + 1];
-    contact_settings[0] = new ContactSettings[(n + 1) * (n + 1)];
-    contact = new mps::ContactLaw *[n + 1];
-    contact[0] = new mps::ContactLaw[(n + 1) * (n + 1)];
-    for (int i = 1; i <= n; i++) {
-      contact_settings[i] = contact_settings[0] + i * (n + 1);
-      contact[i] = contact[0] + i * (n + 1);
-    }
+    contact_model->allocate(n);
     for (int i = 0; i <= n; i++) {
       type_material[i] = -1;
       type_body[i] = 0;
@@ -282,7 +269,7 @@ void PairMPSElastoplastic::coeff(int narg, char **arg)
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
 
   if (strcmp(arg[2], "contact") == 0) {
-    parse_contact(ilo, ihi, jlo, jhi, narg - 3, arg + 3);
+    contact_model->parse(ilo, ihi, jlo, jhi, narg - 3, arg + 3, setflag);
     return;
   }
 
@@ -312,53 +299,6 @@ void PairMPSElastoplastic::coeff(int narg, char **arg)
     type_material[i] = imat;
     type_body[i] = body;
   }
-}
-
-// pair_coeff I J contact [range f] [stiffness c] [damping zeta] [friction mu] [slip v]
-//                        [adhesion strength strain] [bond_range f]
-void PairMPSElastoplastic::parse_contact(int ilo, int ihi, int jlo, int jhi, int narg, char **arg)
-{
-  ContactSettings c;
-  c.set = true;
-  for (int iarg = 0; iarg < narg; iarg++) {
-    const std::string key = arg[iarg];
-    auto value = [&](const char *what) {
-      if (iarg + 1 >= narg)
-        error->all(FLERR, "pair_coeff contact keyword '{}' needs {}", key, what);
-      return utils::numeric(FLERR, arg[++iarg], false, lmp);
-    };
-    if (key == "range") {
-      c.range = value("a value");
-      if (c.range <= 0.0) error->all(FLERR, "pair_coeff contact range must be > 0");
-    } else if (key == "stiffness") {
-      c.stiffness = value("a value");
-      if (c.stiffness <= 0.0) error->all(FLERR, "pair_coeff contact stiffness must be > 0");
-    } else if (key == "damping") {
-      c.zeta = value("a value");
-      if (c.zeta < 0.0) error->all(FLERR, "pair_coeff contact damping must be >= 0");
-    } else if (key == "friction") {
-      c.friction = value("a value");
-      if (c.friction < 0.0) error->all(FLERR, "pair_coeff contact friction must be >= 0");
-    } else if (key == "slip") {
-      c.slip = value("a value");
-      if (c.slip <= 0.0) error->all(FLERR, "pair_coeff contact slip must be > 0");
-    } else if (key == "adhesion") {
-      c.strength = value("a strength and a strain");
-      c.strain = value("a strength and a strain");
-      if (c.strength < 0.0 || c.strain < 0.0)
-        error->all(FLERR, "pair_coeff contact adhesion strength and strain must be >= 0");
-    } else if (key == "bond_range") {
-      c.bond_range = value("a value");
-      if (c.bond_range <= 0.0) error->all(FLERR, "pair_coeff contact bond_range must be > 0");
-    } else {
-      error->all(FLERR, "Unknown pair_coeff contact keyword '{}'", key);
-    }
-  }
-  for (int i = ilo; i <= ihi; i++)
-    for (int j = MAX(jlo, i); j <= jhi; j++) {
-      contact_settings[i][j] = contact_settings[j][i] = c;
-      setflag[i][j] = 1;
-    }
 }
 
 // Read a material file on rank 0 (LAMMPS potential search path), parse it on every rank so
@@ -491,24 +431,11 @@ void PairMPSElastoplastic::init_style()
     atom->userbinsize = sort_binsize;
   }
 
-  have_contact = contact_needs_velocity = contact_adhesion = false;
-  for (int i = 1; i <= ntypes; i++)
-    for (int j = i + 1; j <= ntypes; j++) {
-      if (type_body[i] == type_body[j]) continue;
-      const auto &c = contact_settings[i][j];
-      if (!c.set)
-        error->all(FLERR,
-                   "Types {} and {} belong to different bodies ({} and {}) and need "
-                   "'pair_coeff {} {} contact ...'",
-                   i, j, type_body[i], type_body[j], i, j);
-      have_contact = true;
-      if (c.zeta > 0.0 || c.friction > 0.0) contact_needs_velocity = true;
-      if (c.strength > 0.0) contact_adhesion = true;
-    }
-  if (contact_needs_velocity && !comm->ghost_velocity)
+  have_contact = contact_model->init(type_body);
+  if (contact_model->needs_velocity && !comm->ghost_velocity)
     error->all(FLERR, "pair mps/elastoplastic contact damping or friction needs ghost velocities: "
                       "use 'comm_modify vel yes'");
-  if (contact_adhesion && !plastic)
+  if (contact_model->adhesion && !plastic)
     error->all(FLERR, "pair mps/elastoplastic contact adhesion needs fix mps/plastic (the bonding "
                       "criterion is the interface plastic strain)");
   if (have_contact) neighbor->add_request(this, NeighConst::REQ_FULL);
@@ -673,34 +600,8 @@ double PairMPSElastoplastic::init_one(int i, int j)
 {
   // Same-body pairs interact through families, not the perpetual neighbour list.
   if (type_body[i] == type_body[j]) return 0.0;
-
-  const auto &cs = contact_settings[i][j];
-  const auto &mi = materials[type_material[i]], &mj = materials[type_material[j]];
-  const int dim = domain->dimension;
-  const double l0 = 0.5 * (type_spacing[i] + type_spacing[j]);
-  const double Estar = 2.0 * mi.youngs * mj.youngs / (mi.youngs + mj.youngs);
-  mps::ContactLaw c;
-  c.distance = cs.range * l0;
-  c.stiffness = cs.stiffness * Estar * std::pow(l0, dim - 2);
-  const double m_i = mi.density * std::pow(type_spacing[i], dim);
-  const double m_j = mj.density * std::pow(type_spacing[j], dim);
-  c.damping = 2.0 * cs.zeta * std::sqrt(m_i * m_j / (m_i + m_j) * c.stiffness);
-  c.friction = cs.friction;
-  c.slip_speed = cs.slip;
-  c.bond_force = cs.strength * std::pow(l0, dim - 1);
-  c.bond_range = cs.bond_range * l0;
-  c.bond_strain = cs.strain;
-  contact[i][j] = contact[j][i] = c;
-  if (comm->me == 0)
-    utils::logmesg(lmp,
-                   "pair mps/elastoplastic contact {} {}: distance {:.6g} stiffness {:.6g} damping "
-                   "{:.6g} friction {:.6g} (slip {:.6g}) adhesion {}\n",
-                   i, j, c.distance, c.stiffness, c.damping, c.friction, c.slip_speed,
-                   c.bond_force > 0.0
-                       ? fmt::format("strength {:.6g} Pa at plastic strain {:.6g}, range {:.6g}",
-                                     cs.strength, c.bond_strain, c.bond_range)
-                       : std::string("off"));
-  return c.distance + (c.bond_force > 0.0 ? c.bond_range : 0.0);
+  return contact_model->resolve(i, j, materials[type_material[i]], materials[type_material[j]],
+                                type_spacing[i], type_spacing[j], domain->dimension);
 }
 
 void PairMPSElastoplastic::init_list(int id, NeighList *ptr)
@@ -1123,7 +1024,7 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
   }
   if (needs_refresh()) {
     refresh_cache();
-    if (have_contact) refresh_contacts();
+    if (have_contact) contact_model->refresh(list);
   } else if (failure_pending()) {
     refresh_cache();
   }
@@ -1147,19 +1048,23 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
   for (int i = 0; i < atom->nlocal; i++)
     if (cache_offset[i] == cache_offset[i + 1]) pvector[2] += 1.0;
   if (have_contact) {
-    if (contact_adhesion) {
+    if (contact_model->adhesion) {
       for (int i = 0; i < atom->nlocal; i++) coef[i][ncoef] = plastic->trial[i][6];
       forward_spare_column();
     }
+    const MPSContact::Tally t{eflag_global, eflag_atom, vflag_global, vflag_atom, &eng_vdwl,
+                              eatom,        virial,     vatom,        &pvector[0], &pvector[1]};
+    const double *const *strain = contact_model->adhesion ? coef : nullptr;
+    std::string message;
+    tagint bad = 0;
     with_flag(ev, [&](auto e) {
       with_flag(vir, [&](auto v) {
         constexpr bool E = decltype(e)::value, V = decltype(v)::value;
-        if (dim == 2)
-          this->template compute_contact<2, E, V>();
-        else
-          this->template compute_contact<3, E, V>();
+        bad = dim == 2 ? contact_model->compute<2, E, V>(strain, ncoef, t, message)
+                       : contact_model->compute<3, E, V>(strain, ncoef, t, message);
       });
     });
+    collective_error(bad, message);
   }
 }
 
@@ -1293,87 +1198,6 @@ void PairMPSElastoplastic::measure_linear_limit()
                    "by {:.4g}, stable dt estimate {:.6g} with the fastest particle\n",
                    dt_linear, dt_linear / l0c, iterations, step_factor,
                    step_factor * setup_estimate);
-}
-
-// Contact partners of every owned atom from the full perpetual list (which holds only pairs of
-// different bodies: same-body type pairs have a zero cutoff), sorted by atom ID so that the
-// force sums do not depend on the domain decomposition.
-void PairMPSElastoplastic::refresh_contacts()
-{
-  const int nlocal = atom->nlocal;
-  const tagint *tag = atom->tag;
-  memory->grow(contact_offset, atom->nmax + 1, "pair:contact_offset");
-  int total = 0;
-  for (int ii = 0; ii < list->inum; ii++) total += list->numneigh[list->ilist[ii]];
-  if (total > contact_capacity) {
-    contact_capacity = total + total / 4 + 16;
-    memory->destroy(contact_j);
-    memory->create(contact_j, contact_capacity, "pair:contact_j");
-  }
-  std::vector<int> first(nlocal, -1), count(nlocal, 0);
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    first[i] = ii;
-    count[i] = list->numneigh[i];
-  }
-  int m = 0;
-  for (int i = 0; i < nlocal; i++) {
-    contact_offset[i] = m;
-    if (first[i] < 0) continue;
-    const int *jlist = list->firstneigh[i];
-    for (int jj = 0; jj < count[i]; jj++) contact_j[m++] = jlist[jj] & NEIGHMASK;
-    std::sort(contact_j + contact_offset[i], contact_j + m,
-              [&](int a, int b) { return tag[a] < tag[b]; });
-  }
-  contact_offset[nlocal] = m;
-}
-
-template <int D, bool EFLAG, bool VFLAG> void PairMPSElastoplastic::compute_contact()
-{
-  const int nlocal = atom->nlocal;
-  double **x = atom->x, **v = atom->v, **f = atom->f;
-  const int *type = atom->type;
-  tagint bad = 0;
-  std::string message;
-  for (int i = 0; i < nlocal; i++) {
-    const int itype = type[i];
-    double fi[D] = {};
-    for (int c = contact_offset[i]; c < contact_offset[i + 1]; c++) {
-      const int j = contact_j[c];
-      const mps::ContactLaw &law = contact[itype][type[j]];
-      double dx[D], dv[D], r2 = 0.0;
-      for (int a = 0; a < D; a++) {
-        dx[a] = x[j][a] - x[i][a];
-        dv[a] = v[j][a] - v[i][a];
-        r2 += dx[a] * dx[a];
-      }
-      const double reach = law.distance + (law.bond_force > 0.0 ? law.bond_range : 0.0);
-      if (r2 >= reach * reach) continue;
-      const double r = std::sqrt(r2);
-      if (r == 0.0) { // no direction to push along: stop, on every rank
-        if (bad == 0 || atom->tag[i] < bad) {
-          bad = atom->tag[i];
-          message = fmt::format("Step {}: atoms {} and {} of different bodies coincide",
-                                update->ntimestep, atom->tag[i], atom->tag[j]);
-        }
-        continue;
-      }
-      const double amax = contact_adhesion ? MAX(coef[i][ncoef], coef[j][ncoef]) : 0.0;
-      // each pair is seen from both ends: count halves
-      if (r < law.distance) pvector[0] += 0.5;
-      if (law.bond_force > 0.0 && amax >= law.bond_strain) pvector[1] += 0.5;
-      double fij[D], e;
-      mps::contact_force<D>(law, dx, dv, r, amax, fij, e);
-      for (int a = 0; a < D; a++) fi[a] += fij[a];
-      if constexpr (EFLAG) {
-        if (eflag_global) eng_vdwl += 0.5 * e;
-        if (eflag_atom) eatom[i] += 0.5 * e;
-      }
-      if constexpr (VFLAG) tally_half_virial<D>(i, dx, fij);
-    }
-    for (int a = 0; a < D; a++) f[i][a] += fi[a];
-  }
-  collective_error(bad, message);
 }
 
 // Each pair is visited from both ends: tally half the pair virial per visit.

@@ -13,13 +13,13 @@ PairStyle(mps/elastoplastic,PairMPSElastoplastic);
 
 #include "pair.h"
 
-#include "kernel/contact.h"
 #include "kernel/elastic.h"
 #include "kernel/hardening.h"
 #include "kernel/material_file.h"
 #include "kernel/small_matrix.h"
 #include "kernel/weight.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -100,23 +100,7 @@ class PairMPSElastoplastic : public Pair {
   bigint nupdates; // reference updates since the pair style was defined
   bool have_contact;
 
-  // pair_coeff I J contact keywords, resolved into contact[I][J] laws at init_one
-  struct ContactSettings {
-    bool set = false;
-    double range = 1.0;     // contact distance / mean spacing
-    double stiffness = 1.0; // k_n / (E* l0^(d-2)), E* the harmonic mean of the moduli
-    double zeta = 0.0;      // normal damping ratio
-    double friction = 0.0;
-    double slip = 1.0;       // m/s
-    double strength = 0.0;   // cohesive strength (Pa), 0: no adhesion
-    double strain = 0.5;     // bonding plastic strain
-    double bond_range = 0.5; // cohesive range / mean spacing
-  };
-  ContactSettings **contact_settings;
-  mps::ContactLaw **contact;
-  bool contact_needs_velocity, contact_adhesion;
-  // contact partners of the owned atoms in ID order (deterministic sums), from the full list
-  int *contact_offset, *contact_j, contact_capacity;
+  std::unique_ptr<class MPSContact> contact_model; // contact between bodies
   std::vector<mps::Material> materials;
   std::vector<MaterialLaw> laws;
   int *type_material; // index into materials, -1 if unset
@@ -191,9 +175,6 @@ class PairMPSElastoplastic : public Pair {
   void map_families();
   int family_geometry(bool fresh);
   void read_material_file(const std::string &file);
-  void parse_contact(int ilo, int ihi, int jlo, int jhi, int narg, char **arg);
-  void refresh_contacts();
-  template <int D, bool EFLAG, bool VFLAG> void compute_contact();
   void print_laws();
   void check_particle_volumes();
   void warn_detached(bigint count, tagint first, const double *at);

@@ -1,0 +1,248 @@
+/* ----------------------------------------------------------------------
+   lammps-mps: MPS elastic-plastic solids for LAMMPS
+------------------------------------------------------------------------- */
+
+#include "mps_contact.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+using namespace LAMMPS_NS;
+
+MPSContact::MPSContact(LAMMPS *lmp) : Pointers(lmp) {}
+
+MPSContact::~MPSContact()
+{
+  if (table) {
+    delete[] table[0];
+    delete[] table;
+    delete[] law[0];
+    delete[] law;
+  }
+  memory->destroy(offset);
+  memory->destroy(partner);
+}
+
+void MPSContact::allocate(int n)
+{
+  ntypes = n;
+  table = new Settings *[n + 1];
+  table[0] = new Settings[(n + 1) * (n + 1)];
+  law = new mps::ContactLaw *[n + 1];
+  law[0] = new mps::ContactLaw[(n + 1) * (n + 1)];
+  for (int i = 1; i <= n; i++) {
+    table[i] = table[0] + i * (n + 1);
+    law[i] = law[0] + i * (n + 1);
+  }
+}
+
+// pair_coeff I J contact [range f] [stiffness c] [damping zeta] [friction mu] [slip v]
+//                        [adhesion strength strain] [bond_range f]
+void MPSContact::parse(int ilo, int ihi, int jlo, int jhi, int narg, char **arg, int **setflag)
+{
+  Settings c;
+  c.set = true;
+  for (int iarg = 0; iarg < narg; iarg++) {
+    const std::string key = arg[iarg];
+    auto value = [&](const char *what) {
+      if (iarg + 1 >= narg)
+        error->all(FLERR, "pair_coeff contact keyword '{}' needs {}", key, what);
+      return utils::numeric(FLERR, arg[++iarg], false, lmp);
+    };
+    if (key == "range") {
+      c.range = value("a value");
+      if (c.range <= 0.0) error->all(FLERR, "pair_coeff contact range must be > 0");
+    } else if (key == "stiffness") {
+      c.stiffness = value("a value");
+      if (c.stiffness <= 0.0) error->all(FLERR, "pair_coeff contact stiffness must be > 0");
+    } else if (key == "damping") {
+      c.zeta = value("a value");
+      if (c.zeta < 0.0) error->all(FLERR, "pair_coeff contact damping must be >= 0");
+    } else if (key == "friction") {
+      c.friction = value("a value");
+      if (c.friction < 0.0) error->all(FLERR, "pair_coeff contact friction must be >= 0");
+    } else if (key == "slip") {
+      c.slip = value("a value");
+      if (c.slip <= 0.0) error->all(FLERR, "pair_coeff contact slip must be > 0");
+    } else if (key == "adhesion") {
+      c.strength = value("a strength and a strain");
+      c.strain = value("a strength and a strain");
+      if (c.strength < 0.0 || c.strain < 0.0)
+        error->all(FLERR, "pair_coeff contact adhesion strength and strain must be >= 0");
+    } else if (key == "bond_range") {
+      c.bond_range = value("a value");
+      if (c.bond_range <= 0.0) error->all(FLERR, "pair_coeff contact bond_range must be > 0");
+    } else {
+      error->all(FLERR, "Unknown pair_coeff contact keyword '{}'", key);
+    }
+  }
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      table[i][j] = table[j][i] = c;
+      setflag[i][j] = 1;
+    }
+}
+
+bool MPSContact::init(const int *type_body)
+{
+  bool any = false;
+  needs_velocity = adhesion = false;
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i + 1; j <= ntypes; j++) {
+      if (type_body[i] == type_body[j]) continue;
+      const auto &c = table[i][j];
+      if (!c.set)
+        error->all(FLERR,
+                   "Types {} and {} belong to different bodies ({} and {}) and need "
+                   "'pair_coeff {} {} contact ...'",
+                   i, j, type_body[i], type_body[j], i, j);
+      any = true;
+      if (c.zeta > 0.0 || c.friction > 0.0) needs_velocity = true;
+      if (c.strength > 0.0) adhesion = true;
+    }
+  return any;
+}
+
+double MPSContact::resolve(int i, int j, const mps::Material &mi, const mps::Material &mj,
+                           double li, double lj, int dim)
+{
+  const auto &cs = table[i][j];
+  const double l0 = 0.5 * (li + lj);
+  const double Estar = 2.0 * mi.youngs * mj.youngs / (mi.youngs + mj.youngs);
+  mps::ContactLaw c;
+  c.distance = cs.range * l0;
+  c.stiffness = cs.stiffness * Estar * std::pow(l0, dim - 2);
+  const double m_i = mi.density * std::pow(li, dim);
+  const double m_j = mj.density * std::pow(lj, dim);
+  c.damping = 2.0 * cs.zeta * std::sqrt(m_i * m_j / (m_i + m_j) * c.stiffness);
+  c.friction = cs.friction;
+  c.slip_speed = cs.slip;
+  c.bond_force = cs.strength * std::pow(l0, dim - 1);
+  c.bond_range = cs.bond_range * l0;
+  c.bond_strain = cs.strain;
+  law[i][j] = law[j][i] = c;
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "pair mps/elastoplastic contact {} {}: distance {:.6g} stiffness {:.6g} damping "
+                   "{:.6g} friction {:.6g} (slip {:.6g}) adhesion {}\n",
+                   i, j, c.distance, c.stiffness, c.damping, c.friction, c.slip_speed,
+                   c.bond_force > 0.0
+                       ? fmt::format("strength {:.6g} Pa at plastic strain {:.6g}, range {:.6g}",
+                                     cs.strength, c.bond_strain, c.bond_range)
+                       : std::string("off"));
+  return c.distance + (c.bond_force > 0.0 ? c.bond_range : 0.0);
+}
+
+void MPSContact::refresh(NeighList *list)
+{
+  const int nlocal = atom->nlocal;
+  const tagint *tag = atom->tag;
+  memory->grow(offset, atom->nmax + 1, "pair:contact_offset");
+  int total = 0;
+  for (int ii = 0; ii < list->inum; ii++) total += list->numneigh[list->ilist[ii]];
+  if (total > capacity) {
+    capacity = total + total / 4 + 16;
+    memory->destroy(partner);
+    memory->create(partner, capacity, "pair:contact_j");
+  }
+  std::vector<int> first(nlocal, -1), count(nlocal, 0);
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    first[i] = ii;
+    count[i] = list->numneigh[i];
+  }
+  int m = 0;
+  for (int i = 0; i < nlocal; i++) {
+    offset[i] = m;
+    if (first[i] < 0) continue;
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < count[i]; jj++) partner[m++] = jlist[jj] & NEIGHMASK;
+    std::sort(partner + offset[i], partner + m, [&](int a, int b) { return tag[a] < tag[b]; });
+  }
+  offset[nlocal] = m;
+}
+
+template <int D, bool EFLAG, bool VFLAG>
+tagint MPSContact::compute(const double *const *interface_strain, int strain_column,
+                           const Tally &t, std::string &message) const
+{
+  const int nlocal = atom->nlocal;
+  double **x = atom->x, **v = atom->v, **f = atom->f;
+  const int *type = atom->type;
+  tagint bad = 0;
+  for (int i = 0; i < nlocal; i++) {
+    const int itype = type[i];
+    double fi[D] = {};
+    for (int c = offset[i]; c < offset[i + 1]; c++) {
+      const int j = partner[c];
+      const mps::ContactLaw &lw = law[itype][type[j]];
+      // ghost velocities are communicated only when damping or friction needs them
+      // (comm_modify vel yes): otherwise theirs are stale or uninitialised, and not read
+      double dx[D], dv[D] = {}, r2 = 0.0;
+      for (int a = 0; a < D; a++) {
+        dx[a] = x[j][a] - x[i][a];
+        if (needs_velocity) dv[a] = v[j][a] - v[i][a];
+        r2 += dx[a] * dx[a];
+      }
+      const double reach = lw.distance + (lw.bond_force > 0.0 ? lw.bond_range : 0.0);
+      if (r2 >= reach * reach) continue;
+      const double r = std::sqrt(r2);
+      if (r == 0.0) { // no direction to push along: the caller stops, on every rank
+        if (bad == 0 || atom->tag[i] < bad) {
+          bad = atom->tag[i];
+          message = fmt::format("Step {}: atoms {} and {} of different bodies coincide",
+                                update->ntimestep, atom->tag[i], atom->tag[j]);
+        }
+        continue;
+      }
+      const double amax =
+          interface_strain
+              ? MAX(interface_strain[i][strain_column], interface_strain[j][strain_column])
+              : 0.0;
+      // each pair is seen from both ends: count halves
+      if (r < lw.distance) *t.touching += 0.5;
+      if (lw.bond_force > 0.0 && amax >= lw.bond_strain) *t.bonded += 0.5;
+      double fij[D], e;
+      mps::contact_force<D>(lw, dx, dv, r, amax, fij, e);
+      for (int a = 0; a < D; a++) fi[a] += fij[a];
+      if constexpr (EFLAG) {
+        if (t.eflag_global) *t.energy += 0.5 * e;
+        if (t.eflag_atom) t.eatom[i] += 0.5 * e;
+      }
+      if constexpr (VFLAG) {
+        const double fx = fij[0], fy = fij[1], fz = D == 3 ? fij[D - 1] : 0.0;
+        const double delx = -dx[0], dely = -dx[1], delz = D == 3 ? -dx[D - 1] : 0.0;
+        const double w[6] = {0.5 * delx * fx, 0.5 * dely * fy, 0.5 * delz * fz,
+                             0.5 * delx * fy, 0.5 * delx * fz, 0.5 * dely * fz};
+        if (t.vflag_global)
+          for (int n = 0; n < 6; n++) t.virial[n] += w[n];
+        if (t.vflag_atom)
+          for (int n = 0; n < 6; n++) t.vatom[i][n] += w[n];
+      }
+    }
+    for (int a = 0; a < D; a++) f[i][a] += fi[a];
+  }
+  return bad;
+}
+
+// the loops the pair style runs: one per dimension and tally combination
+#define MPS_CONTACT_INSTANCE(D, E, V)                                                              \
+  template tagint MPSContact::compute<D, E, V>(const double *const *, int, const Tally &,          \
+                                               std::string &) const;
+MPS_CONTACT_INSTANCE(2, false, false)
+MPS_CONTACT_INSTANCE(2, false, true)
+MPS_CONTACT_INSTANCE(2, true, false)
+MPS_CONTACT_INSTANCE(2, true, true)
+MPS_CONTACT_INSTANCE(3, false, false)
+MPS_CONTACT_INSTANCE(3, false, true)
+MPS_CONTACT_INSTANCE(3, true, false)
+MPS_CONTACT_INSTANCE(3, true, true)

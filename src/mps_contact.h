@@ -1,0 +1,84 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   lammps-mps: MPS elastic-plastic solids for LAMMPS
+------------------------------------------------------------------------- */
+
+#ifndef LMP_MPS_CONTACT_H
+#define LMP_MPS_CONTACT_H
+
+#include "pointers.h"
+
+#include "kernel/contact.h"
+#include "kernel/material_file.h"
+
+#include <string>
+
+namespace LAMMPS_NS {
+
+// Contact between bodies, a part of pair_style mps/elastoplastic: the settings of every
+// `pair_coeff I J contact ...` line, the law (mps::ContactLaw, src/kernel/contact.h) each type
+// pair resolves to at init_one, the contact partners of the owned atoms in atom-ID order
+// (deterministic sums on any decomposition), and the force loop over them.
+class MPSContact : protected Pointers {
+ public:
+  // pair_coeff I J contact keywords
+  struct Settings {
+    bool set = false;
+    double range = 1.0;      // contact distance / mean spacing
+    double stiffness = 1.0;  // k_n / (E* l0^(d-2)), E* the harmonic mean of the moduli
+    double zeta = 0.0;       // normal damping ratio
+    double friction = 0.0;   // Coulomb coefficient
+    double slip = 1.0;       // m/s
+    double strength = 0.0;   // cohesive strength (Pa), 0: no adhesion
+    double strain = 0.5;     // bonding plastic strain
+    double bond_range = 0.5; // cohesive range / mean spacing
+  };
+
+  // Where the force loop tallies: the pair style's accumulators and flags.
+  struct Tally {
+    int eflag_global, eflag_atom, vflag_global, vflag_atom;
+    double *energy;  // eng_vdwl
+    double *eatom;   // per-atom energy
+    double *virial;  // [6]
+    double **vatom;  // per-atom virial
+    double *touching; // pairs closer than the contact distance (each counted once)
+    double *bonded;   // pairs bonded by adhesion
+  };
+
+  explicit MPSContact(class LAMMPS *);
+  ~MPSContact() override;
+
+  void allocate(int ntypes);
+  // pair_coeff ILO:IHI JLO:JHI contact ARGS; returns through setflag the type pairs it set
+  void parse(int ilo, int ihi, int jlo, int jhi, int narg, char **arg, int **setflag);
+  const Settings &settings(int i, int j) const { return table[i][j]; }
+  // Every pair of types of different bodies (type_body) needs its settings (else an error
+  // naming the pair); sets needs_velocity and adhesion. Returns whether any pair is in contact.
+  bool init(const int *type_body);
+  // The law of types i and j (materials mi, mj, spacings li, lj) in dimension dim; logs it and
+  // returns the reach of the pair (contact distance, plus the cohesive range with adhesion).
+  double resolve(int i, int j, const mps::Material &mi, const mps::Material &mj, double li,
+                 double lj, int dim);
+  // contact partners of the owned atoms from a full list that holds only pairs of different
+  // bodies, sorted by atom ID
+  void refresh(class NeighList *list);
+  // Forces on the owned atoms. interface_strain (owned and ghost, or null without adhesion):
+  // the plastic strain the bonding criterion reads. Returns the lowest atom ID of a pair whose
+  // particles coincide (0: none), with the message for it.
+  template <int D, bool EFLAG, bool VFLAG>
+  tagint compute(const double *const *interface_strain, int strain_column, const Tally &t,
+                 std::string &message) const;
+
+  bool needs_velocity = false; // damping or friction: ghost velocities
+  bool adhesion = false;       // some pair bonds
+
+ private:
+  int ntypes = 0;
+  Settings **table = nullptr;
+  mps::ContactLaw **law = nullptr;
+  int *offset = nullptr, *partner = nullptr; // partners of owned atom i: offset[i] .. [i+1]
+  int capacity = 0;
+};
+
+} // namespace LAMMPS_NS
+
+#endif
