@@ -172,8 +172,8 @@ void MPSContact::refresh(NeighList *list)
 }
 
 template <int D, bool EFLAG, bool VFLAG>
-tagint MPSContact::compute(const double *const *interface_strain, int strain_column,
-                           const Tally &t, std::string &message) const
+tagint MPSContact::compute(const double *const *interface_strain, int strain_column, const Tally &t,
+                           std::string &message) const
 {
   const int nlocal = atom->nlocal;
   double **x = atom->x, **v = atom->v, **f = atom->f;
@@ -204,10 +204,9 @@ tagint MPSContact::compute(const double *const *interface_strain, int strain_col
         }
         continue;
       }
-      const double amax =
-          interface_strain
-              ? MAX(interface_strain[i][strain_column], interface_strain[j][strain_column])
-              : 0.0;
+      const double amax = interface_strain ? MAX(interface_strain[i][strain_column],
+                                                 interface_strain[j][strain_column])
+                                           : 0.0;
       // each pair is seen from both ends: count halves
       if (r < lw.distance) *t.touching += 0.5;
       if (lw.bond_force > 0.0 && amax >= lw.bond_strain) *t.bonded += 0.5;

@@ -36,10 +36,10 @@ class MPSContact : protected Pointers {
   // Where the force loop tallies: the pair style's accumulators and flags.
   struct Tally {
     int eflag_global, eflag_atom, vflag_global, vflag_atom;
-    double *energy;  // eng_vdwl
-    double *eatom;   // per-atom energy
-    double *virial;  // [6]
-    double **vatom;  // per-atom virial
+    double *energy;   // eng_vdwl
+    double *eatom;    // per-atom energy
+    double *virial;   // [6]
+    double **vatom;   // per-atom virial
     double *touching; // pairs closer than the contact distance (each counted once)
     double *bonded;   // pairs bonded by adhesion
   };

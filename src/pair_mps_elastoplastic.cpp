@@ -54,12 +54,11 @@ PairMPSElastoplastic::PairMPSElastoplastic(LAMMPS *lmp)
     : Pair(lmp), form(Formulation::tensor), kin(mps::Kinematics::three_d),
       weight_kind(mps::WeightKind::standard), re_factor(DEFAULT_RE), re_length(0.0),
       alpha_hourglass(DEFAULT_HOURGLASS), break_factor(DEFAULT_BREAK), update_threshold(0.0),
-      nupdates(0), have_contact(false), contact_model(new MPSContact(lmp)),
-      type_material(nullptr), type_body(nullptr),
-      type_spacing(nullptr), local_limit{INFINITY, 1.0, 0}, step_factor(-1.0), setup_estimate(0.0),
-      measuring(false), limit_every(1), limit_due(true), adaptive_step(false), warned_step(false),
-      re_pair(nullptr), fixref(nullptr), plastic(nullptr), list_family(nullptr), nmax_cache(0),
-      cache_offset(nullptr), cache_j(nullptr), cache_w(nullptr), cache_r0(nullptr),
+      nupdates(0), have_contact(false), contact_model(new MPSContact(lmp)), type_material(nullptr),
+      type_body(nullptr), type_spacing(nullptr), local_limit{INFINITY, 1.0, 0}, step_factor(-1.0),
+      setup_estimate(0.0), measuring(false), limit_every(1), limit_due(true), adaptive_step(false),
+      warned_step(false), re_pair(nullptr), fixref(nullptr), plastic(nullptr), list_family(nullptr),
+      nmax_cache(0), cache_offset(nullptr), cache_j(nullptr), cache_w(nullptr), cache_r0(nullptr),
       cache_capacity(0), cache_stamp(-1), families_fresh(false), nmax_atom(0), volume(nullptr),
       n0(nullptr), shape_inv(nullptr), hg_stiffness(nullptr), defgrad(nullptr), kirchhoff(nullptr),
       theta(nullptr), coef(nullptr), ncoef(0), comm_first(0), comm_count(0), keep_fields(false),
@@ -111,11 +110,12 @@ PairMPSElastoplastic::~PairMPSElastoplastic()
 }
 
 // The particles of a type, as the families are built from them, cannot fill more than the box
-// around them grown by one spacing on each axis. A mass far too large (the density given as the mass, without the l0^d factor)
-// would make l0, re and the ghost cutoff larger than the body, and LAMMPS would stop later in
-// its neighbour bins ("box size << cutoff") without naming the cause: catch it here, before
-// the neighbour lists, on every rank. A block of particles with the right mass fills exactly
-// that region, a jittered or curved body less; factor 1.5 leaves room for odd packings.
+// around them grown by one spacing on each axis. A mass far too large (the density given as the
+// mass, without the l0^d factor) would make l0, re and the ghost cutoff larger than the body, and
+// LAMMPS would stop later in its neighbour bins ("box size << cutoff") without naming the cause:
+// catch it here, before the neighbour lists, on every rank. A block of particles with the right
+// mass fills exactly that region, a jittered or curved body less; factor 1.5 leaves room for odd
+// packings.
 void PairMPSElastoplastic::check_particle_volumes()
 {
   const int ntypes = atom->ntypes, dim = domain->dimension;
@@ -999,12 +999,14 @@ int PairMPSElastoplastic::family_geometry(bool fresh)
     if (coef[i][ncoef] > 0.5) detach++;
   }
   collective_error(renumbered,
-                   renumbered == 0 ? std::string() : fmt::format("Atom {}'s family partner {} lies {:.4g} re from it in the "
-                               "reference configuration, where every partner lies within re: "
-                               "the atom IDs changed after the families were built "
-                               "(delete_atoms renumbers them unless given 'compress no', "
-                               "reset_atoms id renumbers them). Families are kept by atom ID",
-                               renumbered, renumbered_partner, renumbered_distance));
+                   renumbered == 0
+                       ? std::string()
+                       : fmt::format("Atom {}'s family partner {} lies {:.4g} re from it in the "
+                                     "reference configuration, where every partner lies within re: "
+                                     "the atom IDs changed after the families were built "
+                                     "(delete_atoms renumbers them unless given 'compress no', "
+                                     "reset_atoms id renumbers them). Families are kept by atom ID",
+                                     renumbered, renumbered_partner, renumbered_distance));
   collective_error(bad, message);
   int all = 0;
   MPI_Allreduce(&detach, &all, 1, MPI_INT, MPI_SUM, world);
@@ -1052,7 +1054,7 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
       for (int i = 0; i < atom->nlocal; i++) coef[i][ncoef] = plastic->trial[i][6];
       forward_spare_column();
     }
-    const MPSContact::Tally t{eflag_global, eflag_atom, vflag_global, vflag_atom, &eng_vdwl,
+    const MPSContact::Tally t{eflag_global, eflag_atom, vflag_global, vflag_atom,  &eng_vdwl,
                               eatom,        virial,     vatom,        &pvector[0], &pvector[1]};
     const double *const *strain = contact_model->adhesion ? coef : nullptr;
     std::string message;

@@ -160,9 +160,9 @@ class PairMPSElastoplastic : public Pair {
   std::string fixed_group;
   int fixed_groupbit;
   bigint nfixed;
-  double sort_binsize = 0.0; // the atom sort bin this style set (0: none)
+  double sort_binsize = 0.0;                         // the atom sort bin this style set (0: none)
   bigint detached_in_run = 0, detach_warning_at = 1; // detached particles, next warning at
-  std::vector<char> had_bonds;                        // per owned atom, during a refresh
+  std::vector<char> had_bonds;                       // per owned atom, during a refresh
   unsigned char *frozen; // per owned atom: 0 moving, 1 fixed, 2 fixed with a fixed family
   bool frozen_valid;     // the kept coefficients of the frozen particles match the local order
 

@@ -236,8 +236,7 @@ TEST_F(MPSDeckInputErrors, AtomStyleSphereUsesPerAtomMass)
 {
   commands({"units si", "dimension 2", "boundary s s p", "atom_style sphere",
             "atom_modify map array", "lattice sq " + num(L0), "region box block 0 6 0 6 -0.5 0.5",
-            "create_box 1 box", "create_atoms 1 box",
-            "set type 1 mass " + num(RHO_CU * L0 * L0)});
+            "create_box 1 box", "create_atoms 1 box", "set type 1 mass " + num(RHO_CU * L0 * L0)});
   set_pair("tensor plane_strain re 3.0");
   EXPECT_NO_THROW(command("run 0"));
   EXPECT_LT(max_norm(forces()), 1e-6 * force_scale());
@@ -278,17 +277,20 @@ TEST_F(MPSDeckInputErrors, MassTwiceTheLatticeValue)
 TEST_F(MPSDeckInputErrors, MassGivenAsTheDensity)
 {
   for (int dim : {2, 3}) {
-    const std::string box = dim == 2 ? "region box block 0 20 0 10 -0.5 0.5"
-                                     : "region box block 0 8 0 8 0 8";
+    const std::string box =
+        dim == 2 ? "region box block 0 20 0 10 -0.5 0.5" : "region box block 0 8 0 8 0 8";
     commands({"units si", "dimension " + std::to_string(dim),
               dim == 2 ? "boundary s s p" : "boundary s s s", "atom_style atomic",
-              "atom_modify map array", std::string(dim == 2 ? "lattice sq " : "lattice sc ") + num(L0),
-              box, "create_box 1 box", "create_atoms 1 box", "mass 1 8960"});
+              "atom_modify map array",
+              std::string(dim == 2 ? "lattice sq " : "lattice sc ") + num(L0), box,
+              "create_box 1 box", "create_atoms 1 box", "mass 1 8960"});
     set_pair(dim == 2 ? "tensor plane_strain" : "tensor 3d");
     EXPECT_LAMMPS_ERROR("Type 1 \\(material Cu_OFHC\\): the particle volumes m/rho of its [0-9]+ "
                         "particles add up to .* the mass 8960 is too large. The mass of a "
-                        "particle is rho \\* l0\\^" + std::to_string(dim) + " \\(rho 8960 from "
-                        "the material file, l0 the lattice spacing\\), not the density",
+                        "particle is rho \\* l0\\^" +
+                            std::to_string(dim) +
+                            " \\(rho 8960 from "
+                            "the material file, l0 the lattice spacing\\), not the density",
                         command("run 0"));
     open();
     load_plugin();

@@ -420,8 +420,8 @@ TEST_F(MPSFracture, TornOffRowDetaches)
 {
   make_2d_block(9, 2); // 3 rows of 10
   set_pair("tensor plane_strain");
-  commands({"compute cp all pair mps/elastoplastic", "thermo_style custom step pe c_cp[3]",
-            "run 0"});
+  commands(
+      {"compute cp all pair mps/elastoplastic", "thermo_style custom step pe c_cp[3]", "run 0"});
   EXPECT_EQ(evaluate("c_cp[3]"), 0.0);
   // lift the top row beyond break * re: its family (one row) and nothing else degenerates
   commands({"region top block INF INF " + num(1.5 * L0) + " INF INF INF units box",
@@ -432,8 +432,8 @@ TEST_F(MPSFracture, TornOffRowDetaches)
   const auto x = positions();
   double ftop = 0.0, fbottom = 0.0;
   for (size_t i = 0; i < x.size(); i++)
-    (x[i][1] > 1.5 * L0 ? ftop : fbottom) = std::max(x[i][1] > 1.5 * L0 ? ftop : fbottom,
-                                                     norm(f[i]));
+    (x[i][1] > 1.5 * L0 ? ftop : fbottom) =
+        std::max(x[i][1] > 1.5 * L0 ? ftop : fbottom, norm(f[i]));
   EXPECT_EQ(ftop, 0.0) << "a detached particle has no internal force";
   EXPECT_LT(fbottom, 1e-8 * force_scale()) << "the two rows left stay in equilibrium";
   // a second refresh finds nothing new to detach
@@ -447,8 +447,7 @@ TEST_F(MPSFracture, FailureStrainDetaches)
   make_2d_block(12, 8);
   set_pair("tensor plane_strain");
   commands({"fix plast all mps/plastic hardening curve failure 0.02",
-            "compute cp all pair mps/elastoplastic",
-            "compute ep all reduce max f_plast[1]",
+            "compute cp all pair mps/elastoplastic", "compute ep all reduce max f_plast[1]",
             "thermo_style custom step pe c_cp[3] c_ep", "thermo 50",
             // the top rows slide over the bottom ones: plastic shear concentrates between them
             "region top block INF INF " + num(4.5 * L0) + " INF INF INF units box",
@@ -512,11 +511,13 @@ TEST_F(MPSFracture, RenumberedIDsStopTheRun)
 {
   make_2d_block(12, 8);
   set_pair("tensor plane_strain");
-  commands({"fix 1 all nve", "timestep 2e-8", "run 10",
-            "region corner block INF " + num(0.5 * L0) + " INF " + num(0.5 * L0) + " INF INF units box",
-            "delete_atoms region corner"});
-  EXPECT_LAMMPS_ERROR("Atom [0-9]+'s family partner [0-9]+ lies [0-9.]+ re from it in the reference "
-                      "configuration, where every partner lies within re: the atom IDs changed "
-                      "after the families were built",
-                      command("run 10"));
+  commands(
+      {"fix 1 all nve", "timestep 2e-8", "run 10",
+       "region corner block INF " + num(0.5 * L0) + " INF " + num(0.5 * L0) + " INF INF units box",
+       "delete_atoms region corner"});
+  EXPECT_LAMMPS_ERROR(
+      "Atom [0-9]+'s family partner [0-9]+ lies [0-9.]+ re from it in the reference "
+      "configuration, where every partner lies within re: the atom IDs changed "
+      "after the families were built",
+      command("run 10"));
 }
