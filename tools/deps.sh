@@ -14,6 +14,9 @@ else
   echo "deps: installing ${missing[*]} (apt-get, a minute or two)"
   sudo_cmd=""
   [ "$(id -u)" -eq 0 ] || sudo_cmd=sudo
-  $sudo_cmd apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  log=$(mktemp /tmp/mps-deps.XXXXXX.log)
+  { $sudo_cmd apt-get update -qq &&
+    DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends \
+      "${missing[@]}"; } >"$log" 2>&1 || { tail -20 "$log"; echo "deps: apt-get failed (log: $log)"; exit 1; }
+  rm -f "$log"
 fi

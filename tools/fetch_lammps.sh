@@ -55,12 +55,15 @@ SRC
   opts=(-o Dir::Etc::SourceList=/dev/null -o "Dir::Etc::SourceParts=$apt_dir/parts"
         -o "Dir::State::Lists=$apt_dir/lists" -o Acquire::Languages=none
         -o APT::Sandbox::User=root)
-  log "reading the $suite source index from $uri (private apt lists in $apt_dir)"
-  apt-get -qq "${opts[@]}" update >&2
+  apt_log="$cache/fetch-$release.log"
+  log "reading the $suite source index from $uri (private apt lists in $apt_dir; log: $apt_log)"
+  apt-get -qq "${opts[@]}" update >"$apt_log" 2>&1 || { cat "$apt_log" >&2; exit 1; }
   log "downloading LAMMPS $release: source package lammps=$version ($tarball)"
-  # The .dsc may be missing while the tarball is served: keep going, the checksum decides.
-  (cd "$cache" && apt-get -qq "${opts[@]}" source --download-only "lammps=$version" >&2) || true
-  [ -f "$cache/$tarball" ] || { log "download of $tarball failed"; exit 1; }
+  # The .dsc may be missing while the tarball is served (apt then reports a 404 for it, in the
+  # log): keep going, the tarball's checksum decides.
+  (cd "$cache" && apt-get -qq "${opts[@]}" source --download-only "lammps=$version") \
+    >>"$apt_log" 2>&1 || true
+  [ -f "$cache/$tarball" ] || { tail -20 "$apt_log" >&2; log "download of $tarball failed"; exit 1; }
   echo "$sha256  $cache/$tarball" | sha256sum -c --status \
     || { log "checksum mismatch for $tarball"; rm -f "$cache/$tarball"; exit 1; }
 fi
