@@ -36,7 +36,7 @@ printf 'build_lammps: configuring LAMMPS %s in %s\n' "$version" "$build" >&2
 cmake -S "$tree/cmake" -B "$build" "${options[@]}" >"$build/configure.log" 2>&1 \
   || { tail -30 "$build/configure.log" >&2; exit 1; }
 printf 'build_lammps: compiling LAMMPS with %s jobs, about %s on 2 cores (log: %s/build.log)\n' \
-  "$jobs" "7 min" "$build" >&2
+  "$jobs" "6 min" "$build" >&2
 start=$SECONDS
 source "$(dirname "$0")/progress.sh"
 build_with_progress build_lammps "$build/build.log" cmake --build "$build" -j "$jobs" \

@@ -23,6 +23,7 @@ source "$HERE/../lmp_binary.sh"
 resolve_lmp
 PLUGIN=$(absolute_path "${MPS_PLUGIN:-$ROOT/build/mpsplugin.so}")
 MPIRUN=${MPIRUN:-mpirun}
+cores=$(nproc --all) # (nproc alone honours OMP_NUM_THREADS, set below)
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
 OUT=$HERE/out/sort
 mkdir -p "$OUT"
@@ -63,10 +64,11 @@ for np in 1 2; do
   done
   unset times
 done
-bin=$(grep -o 'bins of [0-9.e-]*' "$OUT/style_np1/log.lammps" | head -1)
+bin=$(grep -o 'sorted in space every [0-9]* steps with bins of [0-9.e+-]*' \
+  "$OUT/style_np1/log.lammps" | sed 's/.*bins of //' | head -1)
 report="# Atom sorting on the 3D cold-spray scaling run (n = $N, $atoms particles, $STEPS steps)
 
-$(date -u '+%d %b %Y'), $(nproc) cores; command: bench/scaling/sort.sh; the style's $bin m.
+$(date -u '+%d %b %Y'), $cores cores; command: bench/scaling/sort.sh; the style's bins: $bin m.
 us per particle-step counts core time (loop time x ranks).
 
 $table"
