@@ -14,7 +14,7 @@ else
   echo "deps: installing ${missing[*]} (apt-get, a minute or two)"
   sudo_cmd=""
   [ "$(id -u)" -eq 0 ] || sudo_cmd=sudo
-  log=$(mktemp /tmp/mps-deps.XXXXXX.log)
+  log=$(mktemp -t mps-deps.XXXXXX)
   { $sudo_cmd apt-get update -qq &&
     DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends \
       "${missing[@]}"; } >"$log" 2>&1 || { tail -20 "$log"; echo "deps: apt-get failed (log: $log)"; exit 1; }

@@ -14,7 +14,7 @@ isolate=$(realpath "${1:?usage}") mpiexec=${2:?usage} lmp=${3:?usage} deck=${4:?
 rounds=${5:-3} launches=${6:-24}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
 
-work=$(mktemp -d /tmp/mps-stress.XXXXXX)
+work=$(mktemp -d -t mps-stress.XXXXXX)
 trap 'rm -rf -- "$work"' EXIT
 deck=$(realpath "$deck")
 failed=0 total=0 leftover=0
