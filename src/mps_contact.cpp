@@ -4,6 +4,8 @@
 
 #include "mps_contact.h"
 
+#include "kernel/virial.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
@@ -218,10 +220,8 @@ tagint MPSContact::compute(const double *const *interface_strain, int strain_col
         if (t.eflag_atom) t.eatom[i] += 0.5 * e;
       }
       if constexpr (VFLAG) {
-        const double fx = fij[0], fy = fij[1], fz = D == 3 ? fij[D - 1] : 0.0;
-        const double delx = -dx[0], dely = -dx[1], delz = D == 3 ? -dx[D - 1] : 0.0;
-        const double w[6] = {0.5 * delx * fx, 0.5 * dely * fy, 0.5 * delz * fz,
-                             0.5 * delx * fy, 0.5 * delx * fz, 0.5 * dely * fz};
+        double w[6];
+        mps::half_pair_virial<D>(dx, fij, w);
         if (t.vflag_global)
           for (int n = 0; n < 6; n++) t.virial[n] += w[n];
         if (t.vflag_atom)

@@ -13,6 +13,7 @@
 #include "kernel/pairwise_plasticity.h"
 #include "kernel/stable_step.h"
 #include "kernel/tensor.h"
+#include "kernel/virial.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -1206,10 +1207,8 @@ void PairMPSElastoplastic::measure_linear_limit()
 template <int D>
 void PairMPSElastoplastic::tally_half_virial(int i, const double *dx, const double *fij)
 {
-  const double fx = fij[0], fy = fij[1], fz = D == 3 ? fij[D - 1] : 0.0;
-  const double delx = -dx[0], dely = -dx[1], delz = D == 3 ? -dx[D - 1] : 0.0;
-  const double v[6] = {0.5 * delx * fx, 0.5 * dely * fy, 0.5 * delz * fz,
-                       0.5 * delx * fy, 0.5 * delx * fz, 0.5 * dely * fz};
+  double v[6];
+  mps::half_pair_virial<D>(dx, fij, v);
   if (vflag_global)
     for (int n = 0; n < 6; n++) virial[n] += v[n];
   if (vflag_atom)

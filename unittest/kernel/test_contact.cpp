@@ -107,27 +107,31 @@ template <int D> Vec<D> zero_vec()
   return v;
 }
 
+// Force magnitude and energy of one of the scalar laws (penalty_force, cohesive_force) at r.
+struct Scalar {
+  double force, energy;
+};
+template <class Law> Scalar scalar(Law law, const mps::ContactLaw &c, double r)
+{
+  Scalar s;
+  s.force = law(c, r, s.energy);
+  return s;
+}
 double penalty(const mps::ContactLaw &c, double r)
 {
-  double e;
-  return mps::penalty_force(c, r, e);
+  return scalar(mps::penalty_force, c, r).force;
 }
 double penalty_energy(const mps::ContactLaw &c, double r)
 {
-  double e;
-  mps::penalty_force(c, r, e);
-  return e;
+  return scalar(mps::penalty_force, c, r).energy;
 }
 double cohesion(const mps::ContactLaw &c, double r)
 {
-  double e;
-  return mps::cohesive_force(c, r, e);
+  return scalar(mps::cohesive_force, c, r).force;
 }
 double cohesion_energy(const mps::ContactLaw &c, double r)
 {
-  double e;
-  mps::cohesive_force(c, r, e);
-  return e;
+  return scalar(mps::cohesive_force, c, r).energy;
 }
 
 } // namespace
