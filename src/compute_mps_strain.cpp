@@ -140,8 +140,8 @@ void ComputeMPSStrain::compute_peratom()
       }
       case Group::plastic:
         // the state of the step just computed (committed at its end_of_step)
-        v[c++] = plastic->trial[i][6];
-        v[c++] = plastic->trial[i][7];
+        v[c++] = plastic->trial[i][mps::plastic::alpha];
+        v[c++] = plastic->trial[i][mps::plastic::temperature];
         break;
       case Group::stress: {
         double s[9];

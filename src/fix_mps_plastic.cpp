@@ -85,8 +85,8 @@ void FixMPSPlastic::setup(int)
 void FixMPSPlastic::fill_output()
 {
   for (int i = 0; i < atom->nlocal; i++) {
-    output[i][0] = trial[i][6];
-    output[i][1] = trial[i][7];
+    output[i][0] = trial[i][mps::plastic::alpha];
+    output[i][1] = trial[i][mps::plastic::temperature];
   }
 }
 
@@ -99,19 +99,41 @@ void FixMPSPlastic::init()
     error->all(FLERR, "fix mps/plastic: J2 plasticity of the tensor formulation is available in "
                       "plane_strain and 3d, not plane_stress");
   fixref = dynamic_cast<FixMPSReference *>(modify->get_fix_by_id("MPS_REFERENCE"));
+
+  // atoms without a temperature yet take their material's reference temperature
+  type_temperature.assign(atom->ntypes + 1, -1.0);
+  for (int t = 1; t <= atom->ntypes; t++)
+    if (pair->material_of_type(t) >= 0)
+      type_temperature[t] = pair->material(pair->material_of_type(t)).reference_temperature;
+  for (int i = 0; i < atom->nlocal; i++) set_temperature(i);
 }
 
-// A negative temperature marks "not yet set": the pair fills in the material's reference
-// temperature the first time it sees the atom (it knows the material; this fix does not).
+// The initial temperature, or (without one) the reference temperature of the atom's material
+// once the pair style has assigned the materials; -1 until then (resolved at the next init).
+void FixMPSPlastic::set_temperature(int i)
+{
+  double &T = state[i][mps::plastic::temperature];
+  if (T >= 0.0) return;
+  const int t = atom->type[i];
+  if (t >= 0 && t < static_cast<int>(type_temperature.size())) T = type_temperature[t];
+  trial[i][mps::plastic::temperature] = T;
+}
+
+// An elastic state: C_p^-1 = I, no plastic strain or work, at the initial temperature.
 void FixMPSPlastic::init_state(int i)
 {
   double *s = state[i];
-  s[0] = s[1] = s[2] = 1.0;
-  s[3] = s[4] = s[5] = 0.0;
-  s[6] = 0.0;
-  s[7] = initial_temperature > 0.0 ? initial_temperature : -1.0;
-  s[8] = 0.0;
+  mps::plastic::store_cp_inv(mps::Mat<3>::identity(), s);
+  s[mps::plastic::alpha] = 0.0;
+  s[mps::plastic::temperature] = initial_temperature > 0.0 ? initial_temperature : -1.0;
+  s[mps::plastic::work] = 0.0;
   memcpy(trial[i], s, NVALUES * sizeof(double));
+  set_temperature(i);
+}
+
+void FixMPSPlastic::keep_state(int i)
+{
+  memcpy(trial[i], state[i], NVALUES * sizeof(double));
 }
 
 void FixMPSPlastic::set_arrays(int i)
@@ -126,8 +148,9 @@ void FixMPSPlastic::initial_integrate(int)
 {
   const int nlocal = atom->nlocal;
   for (int i = 0; i < nlocal; i++) memcpy(state[i], trial[i], NVALUES * sizeof(double));
-  // the pairwise formulation keeps a plastic extension per bond: [0] committed, [1] trial
-  if (pairwise && fixref) fixref->copy_pair_value(1, 0);
+  // the pairwise formulation keeps a plastic extension per bond
+  if (pairwise && fixref)
+    fixref->copy_pair_value(mps::bond::trial_extension, mps::bond::committed_extension);
 }
 
 void FixMPSPlastic::end_of_step()
@@ -138,7 +161,7 @@ void FixMPSPlastic::end_of_step()
 double FixMPSPlastic::compute_scalar()
 {
   double w = 0.0, all = 0.0;
-  for (int i = 0; i < atom->nlocal; i++) w += trial[i][8];
+  for (int i = 0; i < atom->nlocal; i++) w += trial[i][mps::plastic::work];
   MPI_Allreduce(&w, &all, 1, MPI_DOUBLE, MPI_SUM, world);
   return all;
 }

@@ -13,6 +13,10 @@ FixStyle(mps/plastic,FixMPSPlastic);
 
 #include "fix.h"
 
+#include "kernel/plastic_state.h"
+
+#include <vector>
+
 namespace LAMMPS_NS {
 
 // Plastic state of MPS solids. Per atom: the inverse plastic right Cauchy-Green tensor Cp^-1
@@ -45,10 +49,12 @@ class FixMPSPlastic : public Fix {
   int size_restart(int) override { return NVALUES + 1; }
   int maxsize_restart() override { return NVALUES + 1; }
 
-  // committed ([0..5] Cp^-1 xx yy zz xy xz yz, [6] alpha, [7] T, [8] plastic work) and trial
-  static constexpr int NVALUES = 9;
+  // committed and trial rows, named in src/kernel/plastic_state.h (mps::plastic)
+  static constexpr int NVALUES = mps::plastic::size;
   double **state;
   double **trial;
+  // a particle that carries no stress this step (detached) keeps its committed state
+  void keep_state(int i);
   double **output;            // per-atom array for dumps: equivalent plastic strain, temperature
   double initial_temperature; // <= 0: each material's reference temperature
   double failure_strain;      // > 0: particles reaching this plastic strain are detached
@@ -57,7 +63,9 @@ class FixMPSPlastic : public Fix {
  private:
   bool pairwise;
   class FixMPSReference *fixref;
+  std::vector<double> type_temperature; // reference temperature per type (-1: no material yet)
   void init_state(int i);
+  void set_temperature(int i);
   void fill_output();
 };
 

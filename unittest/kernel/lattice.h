@@ -3,6 +3,7 @@
 // and a few small-matrix utilities. Everything random takes an explicit seed.
 #pragma once
 
+#include "kernel/family_loops.h"
 #include "kernel/operators.h"
 #include "kernel/small_matrix.h"
 #include "kernel/weight.h"
@@ -155,6 +156,47 @@ std::vector<Family<D>> build_families(const std::vector<Point<D>> &X, double re,
     }
   }
   return fam;
+}
+
+// The families as the pair style's cache holds them (a compressed row over particle indices,
+// src/kernel/family_loops.h), with the row pointers of the reference positions X: what the
+// family loops of the kernels take.
+template <int D> struct Cache {
+  std::vector<int> offset, j;
+  std::vector<double> w, r0;
+  std::vector<const double *> x0;
+  Cache(const std::vector<Family<D>> &fam, const std::vector<Point<D>> &X)
+  {
+    offset.push_back(0);
+    for (const auto &f : fam) {
+      for (std::size_t m = 0; m < f.size(); ++m) {
+        j.push_back(static_cast<int>(f.j[m]));
+        w.push_back(f.w[m]);
+        double r2 = 0.0;
+        for (int a = 0; a < D; ++a) r2 += f.X[m][a] * f.X[m][a];
+        r0.push_back(std::sqrt(r2));
+      }
+      offset.push_back(static_cast<int>(j.size()));
+    }
+    for (const auto &p : X) x0.push_back(p.v);
+  }
+  mps::FamilyView<double> view() const { return {offset.data(), j.data(), w.data(), r0.data()}; }
+  // positions x (rows kept in `rows`, which must outlive the result)
+  mps::Positions<false> positions(const std::vector<Point<D>> &x,
+                                  std::vector<const double *> &rows) const
+  {
+    rows.clear();
+    for (const auto &p : x) rows.push_back(p.v);
+    return {rows.data(), x0.data(), nullptr, nullptr};
+  }
+};
+
+// Force rows for the family loops (f[i] points at forces[i]).
+template <int D> std::vector<double *> force_rows(std::vector<Point<D>> &forces)
+{
+  std::vector<double *> rows;
+  for (auto &p : forces) rows.push_back(p.v);
+  return rows;
 }
 
 // Particles whose family is complete: on a regular lattice, those with the largest family.

@@ -23,7 +23,8 @@ const double l0 = 1e-3;
 template <int D> class PairwiseModel {
  public:
   PairwiseModel(const Lattice<D> &ref, double re, double bulk, double mu)
-      : bulk_(bulk), mu_(mu), V_(std::pow(l0, D)), fam_(build_families(ref.X, re))
+      : bulk_(bulk), mu_(mu), V_(std::pow(l0, D)), fam_(build_families(ref.X, re)),
+        cache_(fam_, ref.X)
   {
     for (const auto &f : fam_) {
       n0_.push_back(mps::number_density(f.nb()));
@@ -51,11 +52,12 @@ template <int D> class PairwiseModel {
     return (norm(pair(i, m, x)) - L_[i][m]) / L_[i][m];
   }
 
+  // the pair style's loop (family_loops.h)
   double theta(std::size_t i, const std::vector<Point<D>> &x) const
   {
-    double s = 0.0;
-    for (std::size_t m = 0; m < fam_[i].size(); ++m) s += fam_[i].w[m] * strain(i, m, x);
-    return D * s / n0_[i];
+    std::vector<const double *> rows;
+    return mps::pairwise_dilatation<D>(cache_.view(), cache_.positions(x, rows),
+                                       static_cast<int>(i), n0_[i]);
   }
 
   double particle_energy(std::size_t i, const std::vector<Point<D>> &x, double bulk) const
@@ -86,15 +88,22 @@ template <int D> class PairwiseModel {
     std::vector<mps::PairwiseParticle> p(n);
     for (std::size_t i = 0; i < n; ++i)
       p[i] = mps::pairwise_coefficients(theta(i, x), n0_[i], V_, bulk_, mu_, D);
+    // pass 2 of the pair style (family_loops.h): coefficient rows c_vol, c_dev
+    std::vector<double> theta(n);
+    std::vector<std::vector<double>> rows(n);
+    std::vector<const double *> coef;
+    for (std::size_t i = 0; i < n; ++i) {
+      theta[i] = p[i].theta;
+      rows[i] = {p[i].c_vol, p[i].c_dev};
+      coef.push_back(rows[i].data());
+    }
     std::vector<Point<D>> f(n, Point<D>{});
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t m = 0; m < fam_[i].size(); ++m) {
-        const std::size_t j = fam_[i].j[m];
-        const Point<D> r = pair(i, m, x);
-        const double t = mps::pairwise_pair_tension(p[i], p[j], fam_[i].w[m], strain(i, m, x));
-        const double s = t / (L_[i][m] * norm(r));
-        for (int a = 0; a < D; ++a) f[i][a] += s * r[a];
-      }
+    auto frows = force_rows(f);
+    std::vector<const double *> xrows;
+    mps::pairwise_forces<D, false>(
+        static_cast<int>(n), cache_.view(), cache_.positions(x, xrows), theta.data(), coef.data(),
+        [](int, int) { return 0.0; }, frows.data(), [](int) { return false; },
+        [](int, const double *, const double *) {});
     return f;
   }
 
@@ -103,6 +112,7 @@ template <int D> class PairwiseModel {
  private:
   double bulk_, mu_, V_;
   std::vector<Family<D>> fam_;
+  Cache<D> cache_;
   std::vector<double> n0_;
   std::vector<std::vector<double>> L_;
 };

@@ -43,12 +43,12 @@ mps::Kinematics kinematics(Law law)
 
 template <int D> class TensorModel {
  public:
-  TensorModel(const Lattice<D> &ref, double re, Law law) : ref_(ref), law_(law)
+  TensorModel(const Lattice<D> &ref, double re, Law law)
+      : ref_(ref), law_(law), fam_(build_families(ref.X, re)), cache_(fam_, ref_.X)
   {
     const auto c = mps::elastic_constants(124e9, 0.34, 8960, kinematics(law)); // copper
     bulk_ = c.bulk;
     mu_ = c.mu;
-    fam_ = build_families(ref.X, re);
     const std::size_t n = ref.size();
     K_.resize(n);
     A_.resize(n);
@@ -78,14 +78,14 @@ template <int D> class TensorModel {
     return r;
   }
 
+  // F_i = G_i A_i with G_i from the pair style's gather loop (family_loops.h)
   Mat<D> deformation_gradient(std::size_t i, const std::vector<Point<D>> &x) const
   {
-    Mat<D> M = Mat<D>::zero();
-    for (std::size_t m = 0; m < fam_[i].size(); ++m) {
-      const Point<D> r = pair(i, m, x);
-      mps::accumulate_outer<D>(M, fam_[i].w[m], r.v, fam_[i].X[m]);
-    }
-    return M * A_[i];
+    std::vector<const double *> rows;
+    double unused;
+    const auto G = mps::tensor_gather<D, false>(cache_.view(), cache_.positions(x, rows),
+                                                static_cast<int>(i), unused);
+    return G * A_[i];
   }
 
   // P and W of the law; plane strain embeds F with F_zz = 1 and keeps P's in-plane block.
@@ -170,15 +170,19 @@ template <int D> class TensorModel {
       const double k = part == Part::stress ? 0.0 : k_[i];
       c[i] = mps::tensor_coefficients(F, P, A_[i], V_[i], k);
     }
+    // pass 2 of the pair style (family_loops.h) over coefficient rows
+    std::vector<std::vector<double>> rows(n, std::vector<double>(D * D + 1));
+    std::vector<const double *> coef;
+    for (std::size_t i = 0; i < n; ++i) {
+      mps::store_tensor_coefficients<D>(c[i], rows[i].data());
+      coef.push_back(rows[i].data());
+    }
     std::vector<Point<D>> f(n, Point<D>{});
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t m = 0; m < fam_[i].size(); ++m) {
-        const std::size_t j = fam_[i].j[m];
-        const Point<D> r = pair(i, m, x);
-        double fij[D];
-        mps::tensor_pair_force(c[i], c[j], fam_[i].w[m], fam_[i].X[m], r.v, fij);
-        for (int a = 0; a < D; ++a) f[i][a] += fij[a];
-      }
+    auto frows = force_rows(f);
+    std::vector<const double *> xrows;
+    mps::tensor_forces<D, false>(
+        static_cast<int>(n), cache_.view(), cache_.positions(x, xrows), coef.data(), frows.data(),
+        [](int) { return false; }, [](int, const double *, const double *) {});
     return f;
   }
 
@@ -188,6 +192,7 @@ template <int D> class TensorModel {
   double bulk_ = 0, mu_ = 0;
   bool ok_ = true;
   std::vector<Family<D>> fam_;
+  Cache<D> cache_;
   std::vector<Mat<D>> K_, A_;
   std::vector<double> V_, k_;
 };

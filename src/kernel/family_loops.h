@@ -1,0 +1,203 @@
+// The gather loops of the two formulations over a family cache, without LAMMPS: the pair style
+// runs them over its cache of local indices, the kernel tests over small clusters. Every sum
+// runs over a particle's partners in cache order, so results depend on that order only (the
+// pair style keeps it in atom-ID order: bitwise the same on any decomposition).
+#pragma once
+
+#include "pairwise.h"
+#include "small_matrix.h"
+#include "tensor.h"
+
+#include <cmath>
+
+namespace mps {
+
+// The families of particles 0..n-1 as a compressed row: the partners of i are j[c] for c in
+// [offset[i], offset[i + 1]), with weight w[c] and (pairwise only) reference length r0[c].
+// Weight: the stored type (float in the pair style: half the bytes, and every sum uses the
+// stored value, so the operators stay exact).
+template <class Weight> struct FamilyView {
+  const int *offset = nullptr;
+  const int *j = nullptr;
+  const Weight *w = nullptr;
+  const double *r0 = nullptr;
+  int begin(int i) const { return offset[i]; }
+  int end(int i) const { return offset[i + 1]; }
+  bool empty(int i) const { return offset[i] == offset[i + 1]; }
+};
+
+// Current and reference positions (rows, owned and ghost). PERIODIC: reference vectors take
+// the minimum image in the box the reference was made in (periodic axes, box lengths prd0).
+template <bool PERIODIC> struct Positions {
+  const double *const *x = nullptr;
+  const double *const *x0 = nullptr;
+  const int *periodic = nullptr;
+  const double *prd0 = nullptr;
+
+  template <int D> void reference(int i, int j, double *X) const
+  {
+    for (int a = 0; a < D; a++) X[a] = x0[j][a] - x0[i][a];
+    if constexpr (PERIODIC) {
+      for (int a = 0; a < D; a++)
+        if (periodic[a]) {
+          const double L = prd0[a];
+          if (X[a] > 0.5 * L)
+            X[a] -= L;
+          else if (X[a] < -0.5 * L)
+            X[a] += L;
+        }
+    }
+  }
+  template <int D> void current(int i, int j, double *dx) const
+  {
+    for (int a = 0; a < D; a++) dx[a] = x[j][a] - x[i][a];
+  }
+};
+
+// The reference moments of particle i's family, over its cached weights: K = sum_j w X (x) X
+// (3 x 3, X zero in z in 2D), sum_j w and sum_j w |X|^2.
+template <class Fam, class Pos>
+inline void family_moments(const Fam &fam, const Pos &pos, int i, Mat<3> &K, double &sum_w,
+                           double &sum_wr2)
+{
+  K = Mat<3>::zero();
+  sum_w = 0.0;
+  sum_wr2 = 0.0;
+  for (int c = fam.begin(i); c < fam.end(i); c++) {
+    double X[3] = {0.0, 0.0, 0.0};
+    pos.template reference<3>(i, fam.j[c], X);
+    const double r2 = X[0] * X[0] + X[1] * X[1] + X[2] * X[2];
+    const double w = fam.w[c];
+    sum_w += w;
+    sum_wr2 += w * r2;
+    accumulate_outer<3>(K, w, X, X);
+  }
+}
+
+// The reference and current vectors X_ij, x_ij of cache slot c of particle i; returns w_ij.
+template <int D, class Fam, class Pos>
+inline double bond_vectors(const Fam &fam, const Pos &pos, int i, int c, double *X, double *dx)
+{
+  const int j = fam.j[c];
+  pos.template reference<D>(i, j, X);
+  pos.template current<D>(i, j, dx);
+  return fam.w[c];
+}
+
+// G_i = sum_j w_ij x_ij (x) X_ij of particle i (F_i = G_i A_i), and with ENERGY also
+// sum_j w_ij |x_ij|^2 (the hourglass energy's pair sum).
+template <int D, bool ENERGY, class Fam, class Pos>
+inline Mat<D> tensor_gather(const Fam &fam, const Pos &pos, int i, double &sum_wx2)
+{
+  Mat<D> G = Mat<D>::zero();
+  sum_wx2 = 0.0;
+  for (int c = fam.begin(i); c < fam.end(i); c++) {
+    double X[D], dx[D];
+    const double w = bond_vectors<D>(fam, pos, i, c, X, dx);
+    accumulate_outer<D>(G, w, dx, X);
+    if constexpr (ENERGY)
+      for (int a = 0; a < D; a++) sum_wx2 += w * dx[a] * dx[a];
+  }
+  return G;
+}
+
+// Force coefficients of the tensor formulation in a row: B (D x D, row-major), then k.
+template <int D> inline TensorParticle<D> load_tensor_coefficients(const double *row)
+{
+  TensorParticle<D> c;
+  for (int a = 0; a < D; a++)
+    for (int b = 0; b < D; b++) c.B.a[a][b] = row[D * a + b];
+  c.k = row[D * D];
+  return c;
+}
+template <int D> inline void store_tensor_coefficients(const TensorParticle<D> &c, double *row)
+{
+  for (int a = 0; a < D; a++)
+    for (int b = 0; b < D; b++) row[D * a + b] = c.B.a[a][b];
+  row[D * D] = c.k;
+}
+
+// Pass 2 of the tensor formulation: f_i += sum_j tensor_pair_force(c_i, c_j) for the particles
+// 0..n-1 that skip(i) leaves, from the coefficient rows of both ends (owned and ghost). With
+// VIRIAL, pair(i, dx, fij) sees every pair force.
+template <int D, bool VIRIAL, class Fam, class Pos, class Skip, class Pair>
+inline void tensor_forces(int n, const Fam &fam, const Pos &pos, const double *const *coef,
+                          double *const *f, Skip &&skip, Pair &&pair)
+{
+  for (int i = 0; i < n; i++) {
+    if (skip(i)) continue;
+    const auto ci = load_tensor_coefficients<D>(coef[i]);
+    double fi[D] = {};
+    for (int c = fam.begin(i); c < fam.end(i); c++) {
+      double X[D], dx[D];
+      const double w = bond_vectors<D>(fam, pos, i, c, X, dx);
+      const auto cj = load_tensor_coefficients<D>(coef[fam.j[c]]);
+      double fij[D];
+      tensor_pair_force<D>(ci, cj, w, X, dx, fij);
+      for (int a = 0; a < D; a++) fi[a] += fij[a];
+      if constexpr (VIRIAL) pair(i, dx, fij);
+    }
+    for (int a = 0; a < D; a++) f[i][a] += fi[a];
+  }
+}
+
+// The pair strain eps_ij = r / r0 - 1 of cache slot c of particle i (r = |x_ij|, r0 = |X_ij|),
+// with r0, r, the weight and x_ij.
+template <int D, class Fam, class Pos>
+inline double bond_strain(const Fam &fam, const Pos &pos, int i, int c, double &r0, double &r,
+                          double &w, double *dx)
+{
+  pos.template current<D>(i, fam.j[c], dx);
+  double r2 = 0.0;
+  for (int a = 0; a < D; a++) r2 += dx[a] * dx[a];
+  r0 = fam.r0[c];
+  r = std::sqrt(r2);
+  w = fam.w[c];
+  return r / r0 - 1.0;
+}
+
+// theta_i = (d / n0_i) sum_j w_ij eps_ij, the pairwise formulation's volumetric strain.
+template <int D, class Fam, class Pos>
+inline double pairwise_dilatation(const Fam &fam, const Pos &pos, int i, double n0)
+{
+  double sum_we = 0.0;
+  for (int c = fam.begin(i); c < fam.end(i); c++) {
+    double r0, r, w, dx[D];
+    const double eps = bond_strain<D>(fam, pos, i, c, r0, r, w, dx);
+    sum_we += w * eps;
+  }
+  return D * sum_we / n0;
+}
+
+// Pass 2 of the pairwise formulation: central pair forces on the particles 0..n-1 that skip(i)
+// leaves, from the coefficients (c_vol, c_dev: columns 0 and 1 of coef, owned and ghost) and
+// theta of both ends. extension(i, k): the plastic extension of i's k-th bond (0 in elasticity).
+template <int D, bool VIRIAL, class Fam, class Pos, class Extension, class Skip, class Pair>
+inline void pairwise_forces(int n, const Fam &fam, const Pos &pos, const double *theta,
+                            const double *const *coef, Extension &&extension, double *const *f,
+                            Skip &&skip, Pair &&pair)
+{
+  for (int i = 0; i < n; i++) {
+    if (skip(i)) continue;
+    const PairwiseParticle pi{theta[i], coef[i][0], coef[i][1]};
+    double fi[D] = {};
+    for (int c = fam.begin(i); c < fam.end(i); c++) {
+      const int j = fam.j[c];
+      double r0, r, w, dx[D];
+      const double eps = bond_strain<D>(fam, pos, i, c, r0, r, w, dx);
+      const double pe = extension(i, c - fam.begin(i));
+      const PairwiseParticle pj{0.0, coef[j][0], coef[j][1]};
+      const double t = pairwise_pair_tension(pi, pj, w, eps - pe);
+      const double s = t / (r0 * r);
+      double fij[D];
+      for (int a = 0; a < D; a++) {
+        fij[a] = s * dx[a];
+        fi[a] += fij[a];
+      }
+      if constexpr (VIRIAL) pair(i, dx, fij);
+    }
+    for (int a = 0; a < D; a++) f[i][a] += fi[a];
+  }
+}
+
+} // namespace mps

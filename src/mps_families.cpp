@@ -1,0 +1,441 @@
+/* ----------------------------------------------------------------------
+   lammps-mps: MPS elastic-plastic solids for LAMMPS
+------------------------------------------------------------------------- */
+
+#include "mps_families.h"
+
+#include "fix_mps_plastic.h"
+#include "fix_mps_reference.h"
+#include "mps_collective.h"
+#include "mps_formulation.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "math_extra.h"
+#include "memory.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using mps::Mat;
+
+MPSFamilies::MPSFamilies(LAMMPS *lmp, MPSForwarder *c) : Pointers(lmp), courier(c) {}
+
+MPSFamilies::~MPSFamilies()
+{
+  memory->destroy(offset);
+  memory->destroy(frozen);
+  memory->destroy(partner);
+  memory->destroy(weight);
+  memory->destroy(length);
+  memory->destroy(volume);
+  memory->destroy(detach);
+}
+
+void MPSFamilies::init(const Config &config, FixMPSReference *fixref, const FixMPSPlastic *pl)
+{
+  cfg = config;
+  ref = fixref;
+  plastic = pl;
+  stamp = -1;
+  coefficients_kept = false;
+  capacity = 0; // |X| may be kept now, or no longer
+}
+
+void MPSFamilies::start_run()
+{
+  detached_in_run = 0;
+  detach_warning_at = 1;
+}
+
+void MPSFamilies::grow(int nmax)
+{
+  if (nmax <= nmax_atom) return;
+  nmax_atom = nmax;
+  memory->destroy(volume);
+  memory->destroy(detach);
+  memory->create(volume, nmax_atom, "pair:volume");
+  memory->create(detach, nmax_atom, "pair:detach");
+  stamp = -1;
+}
+
+bool MPSFamilies::periodic() const
+{
+  return domain->xperiodic || domain->yperiodic || domain->zperiodic;
+}
+
+template <bool PERIODIC> mps::Positions<PERIODIC> MPSFamilies::positions() const
+{
+  return {atom->x, ref->x0, domain->periodicity, ref->prd0};
+}
+template mps::Positions<true> MPSFamilies::positions<true>() const;
+template mps::Positions<false> MPSFamilies::positions<false>() const;
+
+void MPSFamilies::build()
+{
+  neighbor->build_one(list_family);
+  const int *type = atom->type;
+  double **x = atom->x;
+  ref->build(list_family, [&](int i, int j) { return joins(i, j, false); });
+  tagint bad = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (ref->npartner[i] == 0 && (bad == 0 || atom->tag[i] < bad)) bad = atom->tag[i];
+  std::string message;
+  if (bad > 0) {
+    const int t = type[atom->map(bad)];
+    message = fmt::format("Atom {} has no family: no particle of its body lies within re = {:.6g} "
+                          "(re from the spacing l0 = (m/rho)^(1/d) = {:.6g} of type {}: check "
+                          "the mass)",
+                          bad, cfg.re_pair[t][t], cfg.type_spacing[t], t);
+  }
+  mps_collective_error(lmp, bad, message);
+
+  // A partner closer than half the spacing is an overlap (two particles on one site) or a mass
+  // that does not match the lattice, which sets l0, re and the volumes: both are input errors.
+  bad = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int k = 0; k < ref->npartner[i]; k++) {
+      const int j = domain->closest_image(i, atom->map(ref->partner[i][k]));
+      const double r = std::sqrt(MathExtra::distsq3(x[i], x[j]));
+      const double l0 = MIN(cfg.type_spacing[type[i]], cfg.type_spacing[type[j]]);
+      if (r >= 0.5 * l0 || (bad > 0 && atom->tag[i] >= bad)) continue;
+      bad = atom->tag[i];
+      const int body = cfg.type_body[type[i]];
+      message = r == 0.0
+                    ? fmt::format("Atoms {} and {} of body {} coincide (both at {:.6g} "
+                                  "{:.6g} {:.6g}): remove one of them",
+                                  bad, atom->tag[j], body, x[i][0], x[i][1], x[i][2])
+                    : fmt::format("Atoms {} and {} of body {} are {:.6g} apart, less than half "
+                                  "the particle spacing l0 = (m/rho)^(1/d) = {:.6g}: the "
+                                  "particles overlap, or the mass does not match the lattice "
+                                  "(set 'mass', or the per-atom masses with 'set ... mass')",
+                                  bad, atom->tag[j], body, r, l0);
+    }
+  mps_collective_error(lmp, bad, message);
+  fresh = true;
+  stamp = -1;
+}
+
+bool MPSFamilies::stale() const
+{
+  return stamp < 0 || neighbor->ago == 0 || nmax_offset < atom->nlocal + 1;
+}
+
+// With a failure strain, a bonded particle that reached it is detached at the next step, not at
+// the next neighbour-list rebuild (one reduction per step, paid only with the keyword).
+bool MPSFamilies::failure_pending() const
+{
+  if (!plastic || plastic->failure_strain <= 0.0) return false;
+  int mine = 0, all = 0;
+  for (int i = 0; i < atom->nlocal && !mine; i++)
+    mine = !empty(i) && plastic->state[i][mps::plastic::alpha] >= plastic->failure_strain;
+  MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MAX, world);
+  return all > 0;
+}
+
+// Map partner IDs to local indices (closest image), drop bonds longer than break * re, and
+// recompute the per-particle reference data of the families. A particle that can no longer
+// carry stress (its family no longer spans the space after bonds broke, or its plastic strain
+// reached the failure strain of fix mps/plastic) is detached: all its bonds are dropped, at both
+// ends, and it moves on as a free particle that only touches other bodies. Dropping them can
+// leave a partner degenerate in turn, hence the loop.
+void MPSFamilies::refresh(MPSFormulation &formulation)
+{
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int *type = atom->type;
+
+  if (nmax_offset < nlocal + 1) {
+    nmax_offset = atom->nmax + 1;
+    memory->destroy(offset);
+    memory->create(offset, nmax_offset, "pair:cache_offset");
+    memory->destroy(frozen);
+    memory->create(frozen, nmax_offset, "pair:frozen");
+  }
+  int total = 0;
+  for (int i = 0; i < nlocal; i++) total += ref->npartner[i];
+  if (total > capacity) {
+    capacity = total + total / 8 + 16;
+    memory->destroy(partner);
+    memory->create(partner, capacity, "pair:cache_j");
+    memory->destroy(weight);
+    memory->create(weight, capacity, "pair:cache_w");
+    memory->destroy(length);
+    if (cfg.bond_lengths) memory->create(length, capacity, "pair:cache_r0");
+  }
+  for (int i = 0; i < nall; i++) {
+    const double m = atom->rmass ? atom->rmass[i] : atom->mass[type[i]];
+    volume[i] = m / (*cfg.materials)[cfg.type_material[type[i]]].density;
+  }
+
+  // which particles had bonds before this refresh: those left with none are newly detached
+  // (flagged below, or every bond stretched beyond break or lost to detached partners)
+  had_bonds.assign(nlocal, 0);
+  for (int i = 0; i < nlocal; i++) had_bonds[i] = ref->npartner[i] > 0;
+  map();
+  while (geometry(formulation) > 0) {
+    courier->forward(detach_channel());
+    bigint dropped = 0, all = 0;
+    for (int i = 0; i < nlocal; i++) {
+      const bool free_i = detach[i] > 0.5;
+      // backwards: drop_partner moves the last partner, already examined, into slot k
+      for (int k = ref->npartner[i] - 1; k >= 0; k--)
+        if (free_i || detach[partner[offset[i] + k]] > 0.5) {
+          ref->drop_partner(i, k);
+          dropped++;
+        }
+    }
+    MPI_Allreduce(&dropped, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    if (all == 0) break;
+    map();
+  }
+  fresh = false;
+  stamp = 1;
+  bigint newly_detached = 0, all_detached = 0;
+  tagint first_detached = 0;
+  double first_at[3] = {0.0, 0.0, 0.0};
+  for (int i = 0; i < nlocal; i++)
+    if (had_bonds[i] && ref->npartner[i] == 0) {
+      newly_detached++;
+      if (first_detached == 0 || atom->tag[i] < first_detached) {
+        first_detached = atom->tag[i];
+        memcpy(first_at, atom->x[i], sizeof(first_at));
+      }
+    }
+  MPI_Allreduce(&newly_detached, &all_detached, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (all_detached > 0) warn_detached(all_detached, first_detached, first_at);
+  mark_frozen();
+}
+
+// particles of the fixed group: 1 = skip the force, 2 = also the stress (the whole family is
+// fixed, so no moving particle reads its coefficients, and they do not change). Valid for
+// this local order: the coefficients kept from the last step may be reused from the next one.
+void MPSFamilies::mark_frozen()
+{
+  coefficients_kept = false;
+  const int *mask = atom->mask;
+  const int bit = cfg.fixed_groupbit;
+  for (int i = 0; i < atom->nlocal; i++) {
+    frozen[i] = 0;
+    if (!(mask[i] & bit)) continue;
+    frozen[i] = 2;
+    for (int c = offset[i]; c < offset[i + 1]; c++)
+      if (!(mask[partner[c]] & bit)) frozen[i] = 1;
+  }
+}
+
+// local index of each partner (closest image) from the partner IDs, dropping bonds stretched
+// beyond break * re
+void MPSFamilies::map()
+{
+  const int nlocal = atom->nlocal;
+  double **x = atom->x;
+  const int *type = atom->type;
+  int *npartner = ref->npartner;
+  tagint **ids = ref->partner;
+  int m = 0;
+  for (int i = 0; i < nlocal; i++) {
+    offset[i] = m;
+    for (int k = 0; k < npartner[i]; k++) {
+      int j = atom->map(ids[i][k]);
+      bool keep = j >= 0;
+      if (keep) {
+        j = domain->closest_image(i, j);
+        const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+        const double rb = cfg.break_factor * cfg.re_pair[type[i]][type[j]];
+        keep = dx * dx + dy * dy + dz * dz <= rb * rb;
+      }
+      if (!keep) {
+        ref->drop_partner(i, k--);
+        continue;
+      }
+      partner[m++] = j;
+    }
+  }
+  offset[nlocal] = m;
+}
+
+// Weights (and bond lengths) of the mapped families, then the formulation's per-particle
+// geometry; flags in the detach channel the owned particles to detach and returns their number
+// (over all ranks) among those that still have bonds. On families just built, a degenerate one
+// is the deck's error, not fracture: stop.
+int MPSFamilies::geometry(MPSFormulation &formulation)
+{
+  const int nlocal = atom->nlocal;
+  const int dim = domain->dimension;
+  const int *type = atom->type;
+  const tagint *tag = atom->tag;
+  const double failure = plastic ? plastic->failure_strain : 0.0;
+  tagint renumbered = 0, renumbered_partner = 0;
+  double renumbered_distance = 0.0;
+  if (ref->fref) invert_fref();
+  with_positions([&](auto pos) {
+    for (int i = 0; i < nlocal; i++)
+      for (int c = offset[i]; c < offset[i + 1]; c++) {
+        const int j = partner[c];
+        double X[3] = {0.0, 0.0, 0.0};
+        pos.template reference<3>(i, j, X);
+        const double r0 = std::sqrt(X[0] * X[0] + X[1] * X[1] + X[2] * X[2]);
+        // stored in single precision (half the bytes of the largest per-partner array): every
+        // sum uses the stored value, so the operators stay exact and the forces an exact gradient
+        const double d0 = ref->fref ? initial_distance(i, j, X) : r0;
+        const double re = cfg.re_pair[type[i]][type[j]];
+        weight[c] = static_cast<float>(mps::weight(cfg.weight, d0, re));
+        // a partner found within re can only lie beyond it if the IDs it is known by now
+        // belong to other particles (IDs renumbered after the families were built)
+        if (d0 > (1.0 + 1e-9) * re && std::isfinite(d0) && (renumbered == 0 || tag[i] < renumbered))
+          renumbered = tag[i], renumbered_partner = tag[j], renumbered_distance = d0 / re;
+        if (length) length[c] = r0;
+      }
+  });
+
+  std::vector<char> ok(nlocal, 0);
+  formulation.geometry(ok);
+  tagint bad = 0;
+  std::string message;
+  int count = 0;
+  for (int i = 0; i < nlocal; i++) {
+    const bool bonded = !empty(i);
+    if (!ok[i] && bonded && fresh && (bad == 0 || tag[i] < bad)) {
+      bad = tag[i];
+      message = fmt::format("Atom {} has a degenerate family ({} partners do not span {} "
+                            "dimensions): the tensor formulation needs a non-degenerate "
+                            "neighbourhood",
+                            tag[i], size(i), dim);
+    }
+    const bool failed = failure > 0.0 && plastic->state[i][mps::plastic::alpha] >= failure;
+    detach[i] = bonded && (!ok[i] || failed) ? 1.0 : 0.0;
+    if (detach[i] > 0.5) count++;
+  }
+  mps_collective_error(
+      lmp, renumbered,
+      renumbered == 0
+          ? std::string()
+          : fmt::format("Atom {}'s family partner {} lies {:.4g} re from it in the reference "
+                        "configuration, where every partner lies within re: the atom IDs changed "
+                        "after the families were built (delete_atoms renumbers them unless given "
+                        "'compress no', reset_atoms id renumbers them). Families are kept by atom "
+                        "ID",
+                        renumbered, renumbered_partner, renumbered_distance));
+  mps_collective_error(lmp, bad, message);
+  int all = 0;
+  MPI_Allreduce(&count, &all, 1, MPI_INT, MPI_SUM, world);
+  return all;
+}
+
+// A detached particle flies on as a free particle: it can leave a fixed box ("Lost atoms") or
+// spoil a measure of its body's extent, so say so, naming the lowest detached atom ID and its
+// position. Once per run, then again each time the run's count has doubled (collective).
+void MPSFamilies::warn_detached(bigint count, tagint first, const double *at)
+{
+  const auto lowest = mps_lowest_tag(lmp, first);
+  double where[3] = {at[0], at[1], at[2]};
+  MPI_Bcast(where, 3, MPI_DOUBLE, lowest.rank, world);
+  detached_in_run += count;
+  if (detached_in_run < detach_warning_at) return;
+  detach_warning_at = 2 * detached_in_run;
+  if (comm->me == 0)
+    error->warning(FLERR,
+                   "Step {}: {} particle{} detached from {} body ({} in this run; atom {} at "
+                   "{:.6g} {:.6g} {:.6g}): reached the failure strain or lost {} family. A "
+                   "detached particle flies on freely and can leave a fixed box or spoil "
+                   "measures of the body's extent (compute mps/strain partners finds them: "
+                   "doc/fix_mps_plastic.rst)",
+                   update->ntimestep, count, count > 1 ? "s" : "", count > 1 ? "their" : "its",
+                   detached_in_run, lowest.tag, where[0], where[1], where[2],
+                   count > 1 ? "their" : "its");
+}
+
+// Move the reference configuration to the current one (updated Lagrangian): fref takes the
+// material deformation gradient just computed, and the families are rebuilt from the particles
+// of the same body now within re, with their reference positions, weights and shape tensors.
+// Detached particles stay detached: they take no part in the new families.
+void MPSFamilies::update_reference(const double *const *defgrad, MPSFormulation &formulation)
+{
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    const bool bonded = !empty(i);
+    if (bonded) memcpy(ref->fref[i], defgrad[i], 9 * sizeof(double));
+    detach[i] = bonded ? 0.0 : 1.0;
+  }
+  courier->forward(detach_channel());
+  comm->forward_comm(ref);
+  invert_fref();
+  neighbor->build_one(list_family);
+  ref->build(list_family, [&](int i, int j) { return joins(i, j, true); });
+  refresh(formulation);
+}
+
+double MPSFamilies::nearest_partner(int i) const
+{
+  double d2 = INFINITY;
+  with_positions([&](auto pos) {
+    for (int c = offset[i]; c < offset[i + 1]; c++) {
+      double X[3] = {0.0, 0.0, 0.0};
+      pos.template reference<3>(i, partner[c], X);
+      d2 = MIN(d2, X[0] * X[0] + X[1] * X[1] + X[2] * X[2]);
+    }
+  });
+  return d2 == INFINITY ? INFINITY : std::sqrt(d2);
+}
+
+// Distance of a pair separated by dx in the reference configuration, pulled back to the initial
+// configuration by each end's fref and averaged, so that it is symmetric: with an updated
+// reference the families keep the extent, in the material, that re gives them at the start
+// (an ellipsoid in the current configuration, as in adaptive SPH), instead of losing the
+// partners along stretched directions and crowding along compressed ones.
+double MPSFamilies::initial_distance(int i, int j, const double *dx) const
+{
+  double d = 0.0;
+  for (const int k : {i, j}) {
+    if (!fref_invertible[k]) return INFINITY;
+    const Mat<3> &Rinv = fref_inverse[k];
+    double s = 0.0;
+    for (int a = 0; a < 3; a++) {
+      const double y = Rinv.a[a][0] * dx[0] + Rinv.a[a][1] * dx[1] + Rinv.a[a][2] * dx[2];
+      s += y * y;
+    }
+    d += 0.5 * std::sqrt(s);
+  }
+  return d;
+}
+
+// Whether j joins the family of i when the families are built: same body and closer than re
+// (at a reference update: by the pulled-back distance, and detached particles stay detached).
+bool MPSFamilies::joins(int i, int j, bool updating) const
+{
+  const int *type = atom->type;
+  if (cfg.type_body[type[i]] != cfg.type_body[type[j]]) return false;
+  if (updating && (detach[i] > 0.5 || detach[j] > 0.5)) return false;
+  double **x = atom->x;
+  const double dx[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+  const double re = cfg.re_pair[type[i]][type[j]];
+  if (updating) return initial_distance(i, j, dx) < re;
+  return dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2] < re * re;
+}
+
+// fref^-1 of the owned and ghost atoms, for the pulled-back distances of a family refresh
+// (each atom's is needed once per partner).
+void MPSFamilies::invert_fref()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  fref_inverse.resize(nall);
+  fref_invertible.assign(nall, 0);
+  for (int i = 0; i < nall; i++) {
+    Mat<3> R;
+    memcpy(&R.a[0][0], ref->fref[i], 9 * sizeof(double));
+    fref_invertible[i] = mps::invert(R, fref_inverse[i]);
+  }
+}
+
+double MPSFamilies::memory_usage() const
+{
+  // per atom: volume, detach flag; per partner: the local index, the weight, pairwise also |X|
+  return (double)nmax_atom * 2 * sizeof(double) + (double)nmax_offset * sizeof(int) +
+         (double)capacity * (sizeof(int) + sizeof(float) + (length ? sizeof(double) : 0));
+}

@@ -1,0 +1,120 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   lammps-mps: MPS elastic-plastic solids for LAMMPS
+------------------------------------------------------------------------- */
+
+#ifndef LMP_MPS_FAMILIES_H
+#define LMP_MPS_FAMILIES_H
+
+#include "pointers.h"
+
+#include "mps_channel.h"
+
+#include "kernel/family_loops.h"
+#include "kernel/material_file.h"
+#include "kernel/small_matrix.h"
+#include "kernel/weight.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixMPSPlastic;
+class FixMPSReference;
+class MPSFormulation;
+
+// The families of pair_style mps/elastoplastic in local indices, a part of the pair style.
+// FixMPSReference keeps the families by atom ID with their reference positions; this part
+// builds them at the first setup, maps them to local indices (closest image) at every
+// neighbour-list rebuild with their weights, drops bonds stretched beyond break * re, detaches
+// particles that can no longer carry stress, and moves the reference to the current
+// configuration (keyword update). Owns the per-atom volume and the fixed-group flags.
+class MPSFamilies : protected Pointers {
+ public:
+  struct Config {
+    mps::WeightKind weight;
+    double break_factor;
+    double **re_pair;           // family radius per type pair
+    const int *type_body;       // body per type
+    const double *type_spacing; // l0 per type
+    const int *type_material;   // material per type
+    const std::vector<mps::Material> *materials;
+    int fixed_groupbit; // particles held fixed (0: none)
+    bool bond_lengths;  // keep |X_ij| per bond (pairwise formulation)
+    bool updates;       // the reference may be moved (keyword update)
+  };
+
+  MPSFamilies(LAMMPS *lmp, MPSForwarder *courier);
+  ~MPSFamilies() override;
+
+  void init(const Config &config, FixMPSReference *ref, const FixMPSPlastic *plastic);
+  void set_list(class NeighList *list) { list_family = list; }
+  void start_run();
+  void grow(int nmax); // per-atom arrays, owned and ghost
+
+  // families from the particles as they are now (every partner of the same body within re)
+  void build();
+  // whether the local indices must be mapped again (a neighbour-list rebuild, new atoms)
+  bool stale() const;
+  // with a failure strain: a bonded particle reached it (collective)
+  bool failure_pending() const;
+  void invalidate() { stamp = -1; }
+  // map to local indices, weights, formulation geometry, detachment, fixed-group flags
+  void refresh(MPSFormulation &formulation);
+  // reference to the current configuration; defgrad: each particle's material deformation
+  // gradient (3x3 row-major), which becomes its fref
+  void update_reference(const double *const *defgrad, MPSFormulation &formulation);
+  // the smallest reference distance to a partner of owned atom i (INFINITY: no partner)
+  double nearest_partner(int i) const;
+
+  mps::FamilyView<float> view() const { return {offset, partner, weight, length}; }
+  bool periodic() const;
+  template <bool PERIODIC> mps::Positions<PERIODIC> positions() const;
+  // body(positions) with the periodicity of the box as a template argument
+  template <class Body> void with_positions(Body &&body) const
+  {
+    if (periodic())
+      body(positions<true>());
+    else
+      body(positions<false>());
+  }
+  bool empty(int i) const { return offset[i] == offset[i + 1]; }
+  int size(int i) const { return offset[i + 1] - offset[i]; }
+  double memory_usage() const;
+
+  double *volume = nullptr;        // m / rho, owned and ghost
+  unsigned char *frozen = nullptr; // 0 moving, 1 fixed, 2 fixed with a fixed family
+  bool coefficients_kept = false;  // the frozen particles' coefficients match the local order
+  bool fresh = false;              // built in this run's setup: a degenerate family stops the run
+
+ private:
+  MPSForwarder *courier;
+  Config cfg{};
+  FixMPSReference *ref = nullptr;
+  const FixMPSPlastic *plastic = nullptr;
+  class NeighList *list_family = nullptr;
+
+  int nmax_offset = 0, nmax_atom = 0, capacity = 0;
+  int *offset = nullptr;    // [nlocal + 1]
+  int *partner = nullptr;   // local index of the partner (closest image)
+  float *weight = nullptr;  // w(|X_ij|), fixed while the family is
+  double *length = nullptr; // |X_ij| (bond_lengths only)
+  double *detach = nullptr; // 1: detach (owned and ghost, the detach channel)
+  bigint stamp = -1;        // -1: stale
+  bigint detached_in_run = 0, detach_warning_at = 1;
+  std::vector<char> had_bonds;
+  std::vector<mps::Mat<3>> fref_inverse; // scratch of a refresh, owned and ghost atoms
+  std::vector<char> fref_invertible;
+
+  void map();
+  int geometry(MPSFormulation &formulation);
+  void invert_fref();
+  double initial_distance(int i, int j, const double *dx) const;
+  bool joins(int i, int j, bool updating) const;
+  void warn_detached(bigint count, tagint first, const double *at);
+  void mark_frozen();
+  MPSChannel detach_channel() { return {"detach flags", nullptr, detach, 0, 1}; }
+};
+
+} // namespace LAMMPS_NS
+
+#endif

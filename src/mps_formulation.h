@@ -1,0 +1,129 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   lammps-mps: MPS elastic-plastic solids for LAMMPS
+------------------------------------------------------------------------- */
+
+#ifndef LMP_MPS_FORMULATION_H
+#define LMP_MPS_FORMULATION_H
+
+#include "pointers.h"
+
+#include "mps_channel.h"
+#include "mps_settings.h"
+
+#include "kernel/material_law.h"
+#include "kernel/virial.h"
+
+#include <cmath>
+#include <memory>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixMPSPlastic;
+class FixMPSReference;
+class MPSFamilies;
+class MPSStepEstimator;
+
+// body(f1, f2, ...) with each runtime flag as std::true_type or std::false_type: one
+// instantiation of a loop per combination, chosen once per pass
+template <class Body> inline void mps_dispatch(Body &&body)
+{
+  body();
+}
+template <class Body, class... Flags>
+inline void mps_dispatch(Body &&body, bool first, Flags... rest)
+{
+  if (first)
+    mps_dispatch([&](auto... t) { body(std::true_type{}, t...); }, rest...);
+  else
+    mps_dispatch([&](auto... t) { body(std::false_type{}, t...); }, rest...);
+}
+
+// What a formulation works on: the pair style's parts, set at init_style.
+struct MPSModel {
+  MPSSettings settings;
+  const std::vector<mps::MaterialLaw> *laws;
+  const int *type_material;
+  MPSFamilies *families;
+  MPSStepEstimator *estimator;
+  FixMPSReference *ref;
+  FixMPSPlastic *plastic; // null: elastic
+  MPSForwarder *courier;
+  bool keep_fields; // tensor: keep F and tau per atom (compute mps/strain, reference update)
+};
+
+// Where a pass tallies energy and virial: the pair style's accumulators and flags.
+struct MPSTally {
+  int eflag_global, eflag_atom, vflag_global, vflag_atom;
+  double *energy; // eng_vdwl
+  double *eatom;
+  double *virial; // [6]
+  double **vatom;
+
+  void particle_energy(int i, double e) const
+  {
+    if (eflag_global) *energy += e;
+    if (eflag_atom) eatom[i] += e;
+  }
+  // each pair is visited from both ends: half the pair virial per visit
+  template <int D> void pair_virial(int i, const double *dx, const double *fij) const
+  {
+    double v[6];
+    mps::half_pair_virial<D>(dx, fij, v);
+    if (vflag_global)
+      for (int n = 0; n < 6; n++) virial[n] += v[n];
+    if (vflag_atom)
+      for (int n = 0; n < 6; n++) vatom[i][n] += v[n];
+  }
+};
+
+// What the per-particle pass found: the running step estimate (when due), the largest
+// |F_ab - delta_ab|^2 (with an updated reference) and the lowest atom that cannot go on.
+struct MPSPassReport {
+  double dt = INFINITY;
+  double stretch = 1.0;
+  tagint limit_tag = 0;
+  double max_distortion2 = 0.0;
+  tagint bad = 0;
+  std::string message;
+};
+
+// One way of turning the families' motion into forces, a part of pair_style mps/elastoplastic.
+// Virtual only per pass: inside each, the loops are templates over the dimension, the energy
+// and virial flags, periodicity and plasticity (one instantiation per combination, so a scene
+// pays only for what it uses).
+class MPSFormulation : protected Pointers {
+ public:
+  MPSFormulation(LAMMPS *lmp, const MPSModel &m) : Pointers(lmp), model(m) {}
+  ~MPSFormulation() override = default;
+
+  // doubles per atom the widest forward communication sends
+  virtual int forward_width() const = 0;
+  virtual void grow(int nmax) = 0;
+  // per-particle reference geometry after a family refresh; ok[i]: i's family can carry stress
+  virtual void geometry(std::vector<char> &ok) = 0;
+  // pass 1: per-particle stress and force coefficients of the owned particles, and whatever the
+  // formulation communicates before the forces; reuse: keep the coefficients of the particles
+  // whose whole family is fixed
+  virtual MPSPassReport particles(const MPSTally &tally, bool eflag, bool reuse) = 0;
+  // the coefficients to the ghosts, then pass 2: forces on the owned atoms (skip_fixed: not on
+  // the particles of the fixed group)
+  virtual void forces(const MPSTally &tally, bool vflag, bool skip_fixed) = 0;
+  // F (3x3 row-major) and the Cauchy stress of owned atom i at the last force evaluation
+  virtual void deformation_gradient(int i, double *F) const = 0;
+  virtual void cauchy_stress(int i, double *sigma) const = 0;
+  // the material deformation gradients the reference update takes (null: not kept)
+  virtual const double *const *kept_deformation() const { return nullptr; }
+  virtual double memory_usage() const = 0;
+
+  static std::unique_ptr<MPSFormulation> create(LAMMPS *lmp, const MPSModel &m);
+
+ protected:
+  MPSModel model;
+};
+
+} // namespace LAMMPS_NS
+
+#endif

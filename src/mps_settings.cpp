@@ -1,0 +1,89 @@
+/* ----------------------------------------------------------------------
+   lammps-mps: MPS elastic-plastic solids for LAMMPS
+------------------------------------------------------------------------- */
+
+#include "mps_settings.h"
+
+#include "error.h"
+#include "lammps.h"
+#include "utils.h"
+
+using namespace LAMMPS_NS;
+
+MPSSettings MPSSettings::parse(LAMMPS *lmp, int narg, char **arg)
+{
+  Error *error = lmp->error;
+  if (narg < 2)
+    utils::missing_cmd_args(FLERR, "pair_style mps/elastoplastic",
+                            error); // formulation and kinematics are required
+  MPSSettings s;
+  const std::string f = arg[0];
+  if (f == "tensor")
+    s.form = Formulation::tensor;
+  else if (f == "pairwise")
+    s.form = Formulation::pairwise;
+  else
+    error->all(FLERR,
+               "Unknown pair_style mps/elastoplastic formulation '{}': use tensor or pairwise", f);
+  const std::string k = arg[1];
+  if (k == "plane_strain")
+    s.kin = mps::Kinematics::plane_strain;
+  else if (k == "plane_stress")
+    s.kin = mps::Kinematics::plane_stress;
+  else if (k == "3d")
+    s.kin = mps::Kinematics::three_d;
+  else
+    error->all(FLERR,
+               "Unknown pair_style mps/elastoplastic kinematics '{}': use plane_strain, "
+               "plane_stress or 3d",
+               k);
+
+  for (int iarg = 2; iarg < narg; iarg += 2) {
+    const std::string key = arg[iarg];
+    if (iarg + 1 >= narg)
+      error->all(FLERR, "pair_style mps/elastoplastic keyword '{}' needs a value", key);
+    if (key == "re") {
+      s.re_factor = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      s.re_length = 0.0;
+      if (s.re_factor <= 1.0)
+        error->all(FLERR, "pair_style mps/elastoplastic re must exceed 1 particle spacing");
+    } else if (key == "re/length") {
+      s.re_length = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      s.re_factor = 0.0;
+      if (s.re_length <= 0.0)
+        error->all(FLERR, "pair_style mps/elastoplastic re/length must be > 0");
+    } else if (key == "weight") {
+      const std::string w = arg[iarg + 1];
+      if (w == "standard")
+        s.weight = mps::WeightKind::standard;
+      else if (w == "cubic")
+        s.weight = mps::WeightKind::cubic;
+      else
+        error->all(FLERR, "Unknown pair_style mps/elastoplastic weight '{}'", w);
+    } else if (key == "hourglass") {
+      s.hourglass = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (s.hourglass < 0.0)
+        error->all(FLERR, "pair_style mps/elastoplastic hourglass must be >= 0");
+    } else if (key == "break") {
+      s.break_factor = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (s.break_factor < 1.0)
+        error->all(FLERR, "pair_style mps/elastoplastic break must be >= 1");
+    } else if (key == "fixed") {
+      s.fixed_group = arg[iarg + 1];
+    } else if (key == "update") {
+      s.update = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (s.update < 0.0)
+        error->all(FLERR, "pair_style mps/elastoplastic update must be >= 0 (0: never)");
+    } else {
+      error->all(FLERR, "Unknown pair_style mps/elastoplastic keyword '{}'", key);
+    }
+  }
+  if (s.update > 0.0 && !s.tensor())
+    error->all(FLERR, "pair_style mps/elastoplastic update needs the tensor formulation (the "
+                      "pairwise bonds measure strain from their reference length)");
+  if (s.update > 0.0 && s.kin == mps::Kinematics::plane_stress)
+    error->all(FLERR, "pair_style mps/elastoplastic update is not available with plane_stress");
+  if (!s.tensor() && s.hourglass != DEFAULT_HOURGLASS)
+    error->warning(FLERR, "pair_style mps/elastoplastic: hourglass has no effect with pairwise");
+  return s;
+}

@@ -1,0 +1,44 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   lammps-mps: MPS elastic-plastic solids for LAMMPS
+------------------------------------------------------------------------- */
+
+#ifndef LMP_MPS_SETTINGS_H
+#define LMP_MPS_SETTINGS_H
+
+#include "kernel/elastic.h"
+#include "kernel/weight.h"
+
+#include <string>
+
+namespace LAMMPS_NS {
+
+class LAMMPS;
+
+// The arguments of `pair_style mps/elastoplastic FORMULATION KINEMATICS [keyword value ...]`.
+struct MPSSettings {
+  enum class Formulation { pairwise, tensor };
+  static constexpr double DEFAULT_RE = 1.5; // in particle spacings (doc/validation.md)
+  static constexpr double DEFAULT_HOURGLASS = 0.5;
+  static constexpr double DEFAULT_BREAK = 1.5;
+
+  Formulation form = Formulation::tensor;
+  mps::Kinematics kin = mps::Kinematics::three_d;
+  mps::WeightKind weight = mps::WeightKind::standard;
+  double re_factor = DEFAULT_RE; // re as a multiple of the particle spacing (0: re_length)
+  double re_length = 0.0;        // re as a length
+  double hourglass = DEFAULT_HOURGLASS;
+  double break_factor = DEFAULT_BREAK; // family bonds longer than break_factor * re are dropped
+  // families are rebuilt on the current configuration when some |F - I| exceeds this (0: never)
+  double update = 0.0;
+  std::string fixed_group; // particles the deck holds fixed (keyword fixed)
+
+  // The settings of a pair_style command, from the defaults (a re-issued pair_style does not
+  // inherit the previous one's keywords); errors name the keyword.
+  static MPSSettings parse(LAMMPS *lmp, int narg, char **arg);
+  bool tensor() const { return form == Formulation::tensor; }
+  const char *formulation_name() const { return tensor() ? "tensor" : "pairwise"; }
+};
+
+} // namespace LAMMPS_NS
+
+#endif

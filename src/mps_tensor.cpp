@@ -1,0 +1,306 @@
+/* ----------------------------------------------------------------------
+   lammps-mps: MPS elastic-plastic solids for LAMMPS
+------------------------------------------------------------------------- */
+
+#include "mps_tensor.h"
+
+#include "fix_mps_plastic.h"
+#include "fix_mps_reference.h"
+#include "mps_families.h"
+#include "mps_step_estimator.h"
+
+#include "kernel/family_loops.h"
+#include "kernel/hyperelastic.h"
+#include "kernel/stable_step.h"
+#include "kernel/tensor.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "error.h"
+#include "memory.h"
+#include "update.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using mps::Mat;
+
+MPSTensor::MPSTensor(LAMMPS *lmp, const MPSModel &m)
+    : MPSFormulation(lmp, m), ncoef(domain->dimension * domain->dimension + 1)
+{
+}
+
+MPSTensor::~MPSTensor()
+{
+  memory->destroy(shape_inv);
+  memory->destroy(hg_stiffness);
+  memory->destroy(defgrad);
+  memory->destroy(kirchhoff);
+  memory->destroy(coef);
+}
+
+void MPSTensor::grow(int n)
+{
+  if (n <= nmax) return;
+  nmax = n;
+  memory->destroy(shape_inv);
+  memory->destroy(hg_stiffness);
+  memory->destroy(defgrad);
+  memory->destroy(kirchhoff);
+  memory->destroy(coef);
+  memory->create(shape_inv, nmax, 9, "pair:shape_inv");
+  memory->create(hg_stiffness, nmax, "pair:hg_stiffness");
+  if (model.keep_fields) {
+    memory->create(defgrad, nmax, 9, "pair:defgrad");
+    memory->create(kirchhoff, nmax, 9, "pair:kirchhoff");
+  }
+  memory->create(coef, nmax, ncoef, "pair:coef");
+}
+
+// A_i = K_i^-1 (in plane in 2D) and k_i = alpha mu V_i / sum_j w_ij |X_ij|^2
+void MPSTensor::geometry(std::vector<char> &ok)
+{
+  const auto &fam = *model.families;
+  const auto view = fam.view();
+  const int *type = atom->type;
+  const int dim = domain->dimension;
+  fam.with_positions([&](auto pos) {
+    for (int i = 0; i < atom->nlocal; i++) {
+      Mat<3> K;
+      double sum_w, sum_wr2;
+      mps::family_moments(view, pos, i, K, sum_w, sum_wr2);
+      const double mu = (*model.laws)[model.type_material[type[i]]].elastic.mu;
+      hg_stiffness[i] =
+          sum_wr2 > 0.0 ? model.settings.hourglass * mu * fam.volume[i] / sum_wr2 : 0.0;
+      if (fam.empty(i)) continue;
+      Mat<3> A3 = Mat<3>::zero();
+      bool invertible;
+      if (dim == 2) {
+        Mat<2> A;
+        invertible = mps::invert(mps::in_plane(K), A);
+        if (invertible) A3 = mps::embed(A, 0.0);
+      } else {
+        invertible = mps::invert(K, A3);
+      }
+      memcpy(shape_inv[i], &A3.a[0][0], 9 * sizeof(double));
+      ok[i] = invertible;
+    }
+  });
+}
+
+MPSPassReport MPSTensor::particles(const MPSTally &tally, bool eflag, bool reuse)
+{
+  MPSPassReport report;
+  const bool periodic = model.families->periodic();
+  const bool plane_stress = model.settings.kin == mps::Kinematics::plane_stress;
+  const int dim = domain->dimension;
+  mps_dispatch(
+      [&](auto e, auto p, auto pl) {
+        constexpr bool E = decltype(e)::value, P = decltype(p)::value;
+        constexpr bool PL = decltype(pl)::value;
+        if (plane_stress) // elastic only: fix mps/plastic refuses plane stress
+          report = particle_pass<2, E, P, false, true>(tally, reuse);
+        else if (dim == 2)
+          report = particle_pass<2, E, P, PL, false>(tally, reuse);
+        else
+          report = particle_pass<3, E, P, PL, false>(tally, reuse);
+      },
+      eflag, periodic, model.plastic != nullptr);
+  return report;
+}
+
+// A particle without bonds carries no stress and exerts no internal force; its plastic state
+// stays as it was.
+void MPSTensor::detached_state(int i)
+{
+  for (int k = 0; k < ncoef; k++) coef[i][k] = 0.0;
+  if (defgrad)
+    for (int k = 0; k < 9; k++) {
+      defgrad[i][k] = (k % 4 == 0) ? 1.0 : 0.0;
+      kirchhoff[i][k] = 0.0;
+    }
+  if (model.plastic) model.plastic->keep_state(i);
+}
+
+// det of the material's deformation gradient F fref of particle i, for the inverted-particle
+// message only (fref is the identity without reference updates).
+template <int D> double MPSTensor::material_jacobian(int i, const Mat<D> &F) const
+{
+  double j = mps::determinant(F);
+  if (model.ref->fref) {
+    Mat<3> R;
+    memcpy(&R.a[0][0], model.ref->fref[i], 9 * sizeof(double));
+    j *= mps::determinant(R);
+  }
+  return j;
+}
+
+// Pass 1: deformation gradient, stress and force coefficients of the owned particles. With an
+// updated reference, F is the gradient from the current reference and fref that of the
+// reference from the initial configuration: the material sees F fref, the forces are those of
+// the current reference (P = tau F^-T over the initial volume, as V_ref P_ref = V0 tau F^-T).
+template <int D, bool EFLAG, bool PERIODIC, bool PLASTIC, bool PLANE_STRESS>
+MPSPassReport MPSTensor::particle_pass(const MPSTally &tally, bool reuse_frozen)
+{
+  MPSPassReport report;
+  const auto &fam = *model.families;
+  const auto view = fam.view();
+  const auto pos = fam.positions<PERIODIC>();
+  const MPSStepEstimator &estimator = *model.estimator;
+  const int nlocal = atom->nlocal;
+  const int *type = atom->type;
+  const tagint *tag = atom->tag;
+  double **v = atom->v;
+  double **fref = model.ref->fref;
+  double **state = PLASTIC ? model.plastic->state : nullptr;
+  double **trial = PLASTIC ? model.plastic->trial : nullptr;
+  const double *volume = fam.volume;
+  const double dt = update->dt;
+  const bool limit_due = estimator.due();
+  const bool reuse = reuse_frozen && !EFLAG;
+  mps::StableStep<D> limit;
+  for (int i = 0; i < nlocal; i++) {
+    if (reuse && fam.frozen[i] == 2) continue;
+    if (fam.empty(i)) {
+      detached_state(i);
+      continue;
+    }
+    const int itype = type[i];
+    double sum_wx2;
+    const Mat<D> G = mps::tensor_gather<D, EFLAG>(view, pos, i, sum_wx2);
+    Mat<D> A;
+    for (int a = 0; a < D; a++)
+      for (int b = 0; b < D; b++) A.a[a][b] = shape_inv[i][3 * a + b];
+    const Mat<D> F = G * A;
+
+    const auto &law = (*model.laws)[model.type_material[itype]];
+    Mat<D> P, Fs = F; // Fs: the in-plane material deformation gradient, for the step limit
+    double W = 0.0;
+    bool ok;
+    if constexpr (PLANE_STRESS) {
+      // the 2D plane-stress law
+      Mat<2> F2 = mps::in_plane(mps::embed(F, 1.0)), tau, P2;
+      ok = mps::neo_hookean<2>(F2, law.elastic.bulk, law.elastic.mu, tau, W) &&
+           mps::first_piola<2>(F2, tau, P2);
+      if (ok) {
+        const Mat<3> t3 = mps::embed(tau, 0.0), P3 = mps::embed(P2, 0.0);
+        if (kirchhoff) memcpy(kirchhoff[i], &t3.a[0][0], 9 * sizeof(double));
+        for (int a = 0; a < D; a++)
+          for (int b = 0; b < D; b++) P.a[a][b] = P3.a[a][b];
+      }
+    } else {
+      const Mat<3> F3 = mps::embed(F, 1.0);
+      Mat<3> Fm = F3; // the material's deformation gradient
+      if (fref) {
+        Mat<3> R;
+        memcpy(&R.a[0][0], fref[i], 9 * sizeof(double));
+        Fm = F3 * R;
+        if constexpr (D == 2)
+          Fs = mps::in_plane(Fm);
+        else
+          Fs = Fm;
+        for (int a = 0; a < 3; a++)
+          for (int b = 0; b < 3; b++) {
+            const double d = F3.a[a][b] - (a == b ? 1.0 : 0.0);
+            report.max_distortion2 = MAX(report.max_distortion2, d * d);
+          }
+      }
+      Mat<3> tau, P3;
+      Mat<2> P2;
+      // plane strain: F and tau are block diagonal, so the in-plane block of P = tau F^-T
+      // needs only the in-plane blocks
+      ok = mps::particle_stress<PLASTIC>(law, Fm, PLASTIC ? state[i] : nullptr,
+                                         PLASTIC ? trial[i] : nullptr, dt, volume[i], tau, W) &&
+           (D == 2 ? mps::first_piola<2>(mps::in_plane(F3), mps::in_plane(tau), P2)
+                   : mps::first_piola<3>(F3, tau, P3));
+      if (ok) {
+        if (defgrad) {
+          memcpy(kirchhoff[i], &tau.a[0][0], 9 * sizeof(double));
+          memcpy(defgrad[i], &Fm.a[0][0], 9 * sizeof(double));
+        }
+        for (int a = 0; a < D; a++)
+          for (int b = 0; b < D; b++) P.a[a][b] = D == 2 ? P2.a[a][b] : P3.a[a][b];
+      }
+    }
+    if (!ok) {
+      if (report.bad == 0 || tag[i] < report.bad) {
+        report.bad = tag[i];
+        report.message = fmt::format("Step {}: atom {} is inverted (det F = {:.6g} <= 0): the "
+                                     "time step is too large or the particle was crushed",
+                                     update->ntimestep, tag[i], material_jacobian(i, F));
+      }
+      continue;
+    }
+
+    if (limit_due)
+      limit.offer(estimator.scale(itype), estimator.signal_speed(v[i], itype), Fs, tag[i]);
+
+    const auto c = mps::tensor_coefficients<D>(F, P, A, volume[i], hg_stiffness[i]);
+    mps::store_tensor_coefficients<D>(c, coef[i]);
+    if (PLANE_STRESS && defgrad) {
+      const Mat<3> F3 = mps::embed(F, 1.0);
+      memcpy(defgrad[i], &F3.a[0][0], 9 * sizeof(double));
+    }
+
+    if constexpr (EFLAG) {
+      Mat<D> K = Mat<D>::zero();
+      mps::invert(A, K);
+      tally.particle_energy(i, volume[i] * W +
+                                   mps::hourglass_energy<D>(F, K, sum_wx2, hg_stiffness[i]));
+    }
+  }
+  report.dt = limit.dt;
+  report.stretch = limit.stretch;
+  report.limit_tag = static_cast<tagint>(limit.id);
+  return report;
+}
+
+void MPSTensor::forces(const MPSTally &tally, bool vflag, bool skip_fixed)
+{
+  model.courier->forward({"tensor force coefficients", coef, nullptr, 0, ncoef});
+  const bool periodic = model.families->periodic();
+  const int dim = domain->dimension;
+  mps_dispatch(
+      [&](auto v, auto p) {
+        constexpr bool V = decltype(v)::value, P = decltype(p)::value;
+        if (dim == 2)
+          force_pass<2, V, P>(tally, skip_fixed);
+        else
+          force_pass<3, V, P>(tally, skip_fixed);
+      },
+      vflag, periodic);
+}
+
+// Pass 2: forces on the owned particles (not on those of the fixed group)
+template <int D, bool VFLAG, bool PERIODIC>
+void MPSTensor::force_pass(const MPSTally &tally, bool skip_fixed)
+{
+  const auto &fam = *model.families;
+  const unsigned char *frozen = fam.frozen;
+  mps::tensor_forces<D, VFLAG>(
+      atom->nlocal, fam.view(), fam.positions<PERIODIC>(), coef, atom->f,
+      [&](int i) { return skip_fixed && frozen[i]; },
+      [&](int i, const double *dx, const double *fij) { tally.pair_virial<D>(i, dx, fij); });
+}
+
+void MPSTensor::deformation_gradient(int i, double *F) const
+{
+  if (!defgrad)
+    error->one(FLERR, "pair mps/elastoplastic: F was not kept (no compute mps/strain at the run's "
+                      "setup)");
+  memcpy(F, defgrad[i], 9 * sizeof(double));
+}
+
+void MPSTensor::cauchy_stress(int i, double *sigma) const
+{
+  const double *F = defgrad[i];
+  const double J = F[0] * (F[4] * F[8] - F[5] * F[7]) - F[1] * (F[3] * F[8] - F[5] * F[6]) +
+                   F[2] * (F[3] * F[7] - F[4] * F[6]);
+  for (int k = 0; k < 9; k++) sigma[k] = kirchhoff[i][k] / J;
+}
+
+double MPSTensor::memory_usage() const
+{
+  // per atom: the coefficients, A (9), the hourglass stiffness, kept F and tau (18)
+  return (double)nmax * (ncoef + 10 + (defgrad ? 18 : 0)) * sizeof(double);
+}

@@ -1,0 +1,243 @@
+// The family loops of family_loops.h, which the pair style runs over its cache, on small
+// clusters: minimum-image reference vectors, the tensor gather exact on affine motion, both
+// force passes conserving momentum, honouring skip and reporting every pair to the virial; and
+// the named plastic state of plastic_state.h and material_law.h (round trips, elastic steps
+// leave the state, plastic work heats by the Taylor-Quinney fraction).
+#include "lattice.h"
+
+#include "kernel/elastic.h"
+#include "kernel/family_loops.h"
+#include "kernel/material_law.h"
+#include "kernel/plastic_state.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+using namespace mps_test;
+
+namespace {
+
+const double l0 = 1e-3;
+
+TEST(FamilyLoops, PeriodicReferenceVectorsTakeTheMinimumImage)
+{
+  const double L = 10 * l0;
+  const double a[3] = {0.5 * l0, 0.0, 0.0}, b[3] = {9.5 * l0, 0.2 * l0, 0.0};
+  const double *x0[2] = {a, b};
+  const int periodic[3] = {1, 0, 0};
+  const double prd0[3] = {L, L, L};
+  mps::Positions<true> pos{x0, x0, periodic, prd0};
+  double X[3];
+  pos.reference<3>(0, 1, X);
+  EXPECT_NEAR(X[0], -l0, 1e-15);
+  EXPECT_NEAR(X[1], 0.2 * l0, 1e-15); // y is not periodic
+  mps::Positions<false> open{x0, x0, nullptr, nullptr};
+  open.reference<3>(0, 1, X);
+  EXPECT_NEAR(X[0], 9 * l0, 1e-15);
+}
+
+template <int D> std::vector<Point<D>> affine(const Lattice<D> &lat, const Mat<D> &F)
+{
+  std::vector<Point<D>> x(lat.size());
+  for (std::size_t i = 0; i < lat.size(); ++i)
+    for (int a = 0; a < D; ++a) {
+      x[i][a] = 0.0;
+      for (int b = 0; b < D; ++b) x[i][a] += F[a][b] * lat.X[i][b];
+    }
+  return x;
+}
+
+template <int D> void check_affine_gather(const Lattice<D> &lat)
+{
+  const auto fam = build_families(lat.X, 2.1 * l0);
+  const Cache<D> cache(fam, lat.X);
+  std::mt19937 rng(3);
+  const Mat<D> F = Mat<D>::identity() + random_matrix<D>(rng, 0.2);
+  const auto x = affine(lat, F);
+  std::vector<const double *> rows;
+  const auto pos = cache.positions(x, rows);
+  for (std::size_t i = 0; i < lat.size(); ++i) {
+    Mat<D> A;
+    ASSERT_TRUE(mps::shape_inverse(fam[i].nb(), A));
+    double sum_wx2;
+    const Mat<D> G = mps::tensor_gather<D, true>(cache.view(), pos, static_cast<int>(i), sum_wx2);
+    EXPECT_LT(frobenius(Mat<D>(G * A - F)), 1e-12) << "particle " << i;
+    // sum_j w |x_ij|^2 = tr(F K F^T) for an affine motion
+    Mat<D> K = Mat<D>::zero();
+    for (std::size_t m = 0; m < fam[i].size(); ++m)
+      mps::accumulate_outer<D>(K, fam[i].w[m], fam[i].X[m], fam[i].X[m]);
+    EXPECT_NEAR(sum_wx2, mps::trace(F * K * mps::transpose(F)), 1e-12 * sum_wx2);
+  }
+}
+
+TEST(FamilyLoops, TensorGatherIsExactOnAffineMotion)
+{
+  check_affine_gather(jittered(square_lattice(6, 6, l0), 0.15, 5));
+  check_affine_gather(jittered(cubic_lattice(4, 4, 4, l0), 0.15, 6));
+}
+
+// Random coefficients on a jittered 2D cluster: the forces sum to zero, a skipped particle is
+// left alone, and the virial sees every pair once from each end.
+template <class Pass> void check_force_pass(int ncoef, Pass &&pass)
+{
+  const auto lat = jittered(square_lattice(6, 5, l0), 0.1, 9);
+  const auto fam = build_families(lat.X, 2.1 * l0);
+  const Cache<2> cache(fam, lat.X);
+  const std::size_t n = lat.size();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<std::vector<double>> rows(n, std::vector<double>(ncoef));
+  std::vector<const double *> coef;
+  for (auto &r : rows) {
+    for (auto &v : r) v = u(rng);
+    coef.push_back(r.data());
+  }
+  std::vector<Point<2>> x = lat.X;
+  for (auto &p : x)
+    for (int a = 0; a < 2; ++a) p[a] += 0.02 * l0 * u(rng);
+  std::vector<const double *> xrows;
+  const auto pos = cache.positions(x, xrows);
+
+  std::vector<Point<2>> f(n, Point<2>{});
+  auto frows = force_rows(f);
+  std::size_t pairs = 0;
+  pass(
+      cache.view(), pos, coef, frows, [](int) { return false; }, pairs);
+  double sum[2] = {0.0, 0.0}, scale = 0.0;
+  for (const auto &p : f)
+    for (int a = 0; a < 2; ++a) {
+      sum[a] += p[a];
+      scale = std::max(scale, std::fabs(p[a]));
+    }
+  ASSERT_GT(scale, 0.0);
+  for (int a = 0; a < 2; ++a) EXPECT_LT(std::fabs(sum[a]), 1e-12 * scale * n);
+  EXPECT_EQ(pairs, cache.j.size());
+
+  std::vector<Point<2>> g(n, Point<2>{});
+  g[7] = {{5.0, -5.0}};
+  auto grows = force_rows(g);
+  std::size_t unused = 0;
+  pass(
+      cache.view(), pos, coef, grows, [](int i) { return i == 7; }, unused);
+  EXPECT_EQ(g[7][0], 5.0);
+  EXPECT_EQ(g[7][1], -5.0);
+  EXPECT_EQ(g[8][0], f[8][0]);
+}
+
+TEST(FamilyLoops, TensorForcesConserveMomentum)
+{
+  check_force_pass(5, [](const auto &view, const auto &pos, const auto &coef, auto &f, auto &&skip,
+                         std::size_t &pairs) {
+    mps::tensor_forces<2, true>(static_cast<int>(f.size()), view, pos, coef.data(), f.data(), skip,
+                                [&](int, const double *, const double *) { pairs++; });
+  });
+}
+
+TEST(FamilyLoops, PairwiseForcesConserveMomentum)
+{
+  check_force_pass(2, [](const auto &view, const auto &pos, const auto &coef, auto &f, auto &&skip,
+                         std::size_t &pairs) {
+    const std::vector<double> theta(f.size(), 0.01);
+    mps::pairwise_forces<2, true>(
+        static_cast<int>(f.size()), view, pos, theta.data(), coef.data(),
+        // the same extension seen from both ends of a bond
+        [&](int i, int k) { return 1e-4 * ((i + view.j[view.begin(i) + k]) % 3); }, f.data(), skip,
+        [&](int, const double *, const double *) { pairs++; });
+  });
+}
+
+// A bond whose plastic extension equals its strain carries only the volumetric part.
+TEST(FamilyLoops, PairwisePlasticExtensionRemovesTheDeviatoricTension)
+{
+  const auto lat = square_lattice(3, 3, l0);
+  const auto fam = build_families(lat.X, 1.5 * l0);
+  const Cache<2> cache(fam, lat.X);
+  std::vector<Point<2>> x = lat.X;
+  for (auto &p : x) p[0] *= 1.01; // 1 % stretch along x
+  std::vector<const double *> xrows;
+  const auto pos = cache.positions(x, xrows);
+  const auto view = cache.view();
+  const std::vector<double> theta(lat.size(), 0.0);
+  const std::vector<double> row = {0.0, 1e6};
+  std::vector<const double *> coef(lat.size(), row.data());
+  std::vector<Point<2>> f(lat.size(), Point<2>{});
+  auto frows = force_rows(f);
+  mps::pairwise_forces<2, false>(
+      static_cast<int>(lat.size()), view, pos, theta.data(), coef.data(),
+      [&](int i, int k) {
+        double r0, r, w, dx[2];
+        return mps::bond_strain<2>(view, pos, i, view.begin(i) + k, r0, r, w, dx);
+      },
+      frows.data(), [](int) { return false; }, [](int, const double *, const double *) {});
+  for (const auto &p : f) {
+    EXPECT_NEAR(p[0], 0.0, 1e-9);
+    EXPECT_NEAR(p[1], 0.0, 1e-9);
+  }
+}
+
+TEST(PlasticState, NamedSlotsRoundTrip)
+{
+  double row[mps::plastic::size] = {};
+  Mat<3> C = Mat<3>::identity();
+  C.a[0][1] = C.a[1][0] = 0.1;
+  C.a[1][2] = C.a[2][1] = -0.2;
+  C.a[2][2] = 1.3;
+  mps::plastic::store_cp_inv(C, row);
+  const Mat<3> back = mps::plastic::load_cp_inv(row);
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) EXPECT_EQ(back.a[a][b], C.a[a][b]);
+  EXPECT_EQ(mps::plastic::alpha, 6);
+  EXPECT_EQ(mps::plastic::size, 9);
+  double bonds[3 * mps::bond::size] = {};
+  mps::bond::slot(bonds, 2)[mps::bond::trial_extension] = 4.0;
+  EXPECT_EQ(bonds[2 * mps::bond::size + 1], 4.0);
+}
+
+mps::MaterialLaw copper_law()
+{
+  mps::MaterialLaw law;
+  law.data.density = 8960;
+  law.data.youngs = 124e9;
+  law.data.poisson = 0.34;
+  law.data.specific_heat = 383;
+  law.data.taylor_quinney = 0.9;
+  law.elastic = mps::elastic_constants(124e9, 0.34, 8960, mps::Kinematics::three_d);
+  law.flow = mps::MaterialLaw::Flow::curve;
+  law.curve = mps::TabulatedHardening({{0.0005, 62e6}, {0.2, 200e6}}, 124e9);
+  return law;
+}
+
+TEST(MaterialLaw, ElasticStepKeepsThePlasticState)
+{
+  const auto law = copper_law();
+  double state[mps::plastic::size] = {1, 1, 1, 0, 0, 0, 0.01, 300.0, 2.0}, trial[9] = {};
+  Mat<3> F = Mat<3>::identity(), tau;
+  F.a[0][0] = 1.0001;
+  double W;
+  ASSERT_TRUE(mps::particle_stress<true>(law, F, state, trial, 1e-9, 1e-9, tau, W));
+  EXPECT_EQ(trial[mps::plastic::alpha], state[mps::plastic::alpha]);
+  EXPECT_EQ(trial[mps::plastic::temperature], 300.0);
+  EXPECT_EQ(trial[mps::plastic::work], 2.0);
+}
+
+TEST(MaterialLaw, PlasticWorkHeatsByTheTaylorQuinneyFraction)
+{
+  const auto law = copper_law();
+  const double V = 1e-9;
+  double state[mps::plastic::size] = {1, 1, 1, 0, 0, 0, 0.0, 300.0, 0.0}, trial[9] = {};
+  Mat<3> F = Mat<3>::identity(), tau;
+  F.a[0][1] = 0.01; // shear well past yield
+  double W;
+  ASSERT_TRUE(mps::particle_stress<true>(law, F, state, trial, 1e-9, V, tau, W));
+  const double dalpha = trial[mps::plastic::alpha];
+  ASSERT_GT(dalpha, 0.0);
+  const double work = trial[mps::plastic::work] / V; // per volume, sigma_y dalpha
+  const double dT = trial[mps::plastic::temperature] - 300.0;
+  EXPECT_NEAR(dT, 0.9 * work / (8960 * 383), 1e-12 * dT);
+  EXPECT_GT(work / dalpha, 62e6); // the flow stress at the end of the step
+  EXPECT_LT(work / dalpha, 200e6);
+}
+
+} // namespace
