@@ -521,3 +521,33 @@ TEST_F(MPSFracture, RenumberedIDsStopTheRun)
       "after the families were built",
       command("run 10"));
 }
+
+// An updated reference (keyword update) repeats pass 1 on the step that moves it: the energy of
+// that evaluation is tallied once, the same as without the update, and the stresses are
+// unchanged by the move. A homogeneous 1 % stretch is beyond update 0.005, so the run 0 after it
+// moves the reference (compute pair mps/elastoplastic [4] counts the updates).
+class MPSReferenceUpdate : public MPSFracture {};
+
+TEST_F(MPSReferenceUpdate, EnergyIsTalliedOnce)
+{
+  double pe[2], update_count[2];
+  std::vector<Vec3> f[2];
+  for (int pass = 0; pass < 2; pass++) {
+    open();
+    load_plugin();
+    make_2d_block(12, 8);
+    set_pair(pass == 0 ? "tensor plane_strain" : "tensor plane_strain update 0.005");
+    commands(
+        {"compute cp all pair mps/elastoplastic", "thermo_style custom step pe c_cp[4]", "run 0"});
+    map_positions({Vec3{1.01, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}});
+    command("run 0");
+    pe[pass] = evaluate("pe");
+    update_count[pass] = evaluate("c_cp[4]");
+    f[pass] = forces();
+  }
+  EXPECT_EQ(update_count[0], 0.0);
+  EXPECT_EQ(update_count[1], 1.0);
+  ASSERT_GT(pe[0], 0.0);
+  EXPECT_NEAR(pe[1], pe[0], 1e-9 * pe[0]);
+  EXPECT_LT(max_abs_difference(f[1], f[0]), 1e-9 * max_norm(f[0]));
+}
