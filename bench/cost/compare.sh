@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Cost of the plugin at this checkout against a build of another commit, in one invocation:
-# the rows of bench/cost (tensor elastic, tensor J2 Johnson-Cook, pairwise elastic; N=30 block,
-# 200 steps, 1 rank) and the paper's 2D scene (examples/coldspray/in.coldspray -var time T).
+# the rows of bench/cost (tensor elastic, tensor J2 Johnson-Cook, pairwise elastic, and the
+# yielding pair: tensor elastic and J2 at 2000 1/s; N=30 block, 200 steps, 1 rank) and the
+# paper's 2D scene (examples/coldspray/in.coldspray -var time T).
 # Runs alternate old, new, old, new, ... REPS times, so that drift of the machine hits both;
 # the table gives the median loop time of each and the ratio new/old.
 #
@@ -52,7 +53,7 @@ fi
 OLD=$(absolute_path "$OLD"); NEW=$(absolute_path "$NEW")
 export OMP_NUM_THREADS=1
 
-ROWS=(mps_tensor mps_tensor_jc mps_pairwise coldspray2d)
+ROWS=(mps_tensor mps_tensor_jc mps_pairwise mps_tensor_yield mps_tensor_jc_yield coldspray2d)
 loop_time() { awk '/^Loop time of/ {t=$4} END {print t}' "$1"; }
 run() { # run ROW PLUGIN LOG
   if [ "$1" = coldspray2d ]; then

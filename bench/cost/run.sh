@@ -42,6 +42,8 @@ STYLES=(
   "mps_tensor   | mps tensor elastic       | target 0.9 / 3.0 / <1024 / 1.9 |"
   "mps_tensor_jc | mps tensor J2 Johnson-Cook | target +30% over elastic |"
   "mps_pairwise | mps pairwise elastic     | - |"
+  "mps_tensor_yield    | mps tensor elastic, 2000/s periodic | - |"
+  "mps_tensor_jc_yield | mps tensor J2 Johnson-Cook, every particle yielding | target +30% over elastic 2000/s |"
 )
 
 HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)

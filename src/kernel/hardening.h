@@ -60,25 +60,45 @@ struct JohnsonCookHardening {
   {
     return rate > p.rate0 ? 1.0 + p.C * std::log(rate / p.rate0) : 1.0;
   }
-  // flow stress at alpha_n + da reached in time dt (rate da / dt) and d sigma_y / d da,
-  // including the rate term's derivative C / da above rate0
+  // The flow stress of one step from plastic strain alpha_n at temperature T over time dt, as a
+  // function of the increment da: the return mapping evaluates it several times per particle,
+  // so the thermal factor is computed once per step and a^n once per evaluation.
+  struct Increment {
+    const JohnsonCookHardening &h;
+    double alpha_n, dt, th;
+    // sigma_y(alpha_n + da) at the rate da / dt and d sigma_y / d da, including the rate
+    // term's derivative C / da above rate0
+    void operator()(double da, double &sy, double &dsy) const
+    {
+      const double rate = dt > 0.0 ? da / dt : 0.0;
+      const double a = alpha_n + da;
+      const double fr = h.rate_factor(rate) * th;
+      const double an = a > 0.0 ? std::pow(a, h.p.n) : 0.0;
+      sy = (h.p.A + h.p.B * an) * fr;
+      dsy = h.slope(a, an, fr);
+      if (rate > h.p.rate0) dsy += (h.p.A + h.p.B * an) * th * h.p.C / da;
+    }
+  };
+  Increment increment(double alpha_n, double dt, double T) const
+  {
+    return {*this, alpha_n, dt, thermal(T)};
+  }
   void eval_increment(double alpha_n, double da, double dt, double T, double &sy, double &dsy) const
   {
-    const double rate = dt > 0.0 ? da / dt : 0.0;
-    eval(alpha_n + da, rate, T, sy, dsy);
-    if (rate > p.rate0) {
-      const double a = alpha_n + da;
-      const double an = a > 0.0 ? std::pow(a, p.n) : 0.0;
-      dsy += (p.A + p.B * an) * thermal(T) * p.C / da;
-    }
+    increment(alpha_n, dt, T)(da, sy, dsy);
   }
   void eval(double a, double rate, double T, double &sy, double &dsy) const
   {
     const double fr = rate_factor(rate) * thermal(T);
     const double an = a > 0.0 ? std::pow(a, p.n) : 0.0;
     sy = (p.A + p.B * an) * fr;
-    // a^n has an infinite slope at 0 for n < 1: use the secant over a tiny step there
-    dsy = a > 1e-12 ? p.B * p.n * an / a * fr : p.B * std::pow(1e-12, p.n - 1.0) * fr;
+    dsy = slope(a, an, fr);
+  }
+  // d sigma_y / d alpha at a (an = a^n, fr the rate and thermal factors); a^n has an infinite
+  // slope at 0 for n < 1: the secant over a tiny step there
+  double slope(double a, double an, double fr) const
+  {
+    return a > 1e-12 ? p.B * p.n * an / a * fr : p.B * std::pow(1e-12, p.n - 1.0) * fr;
   }
 };
 

@@ -34,14 +34,16 @@ struct J2Result {
 
 // Solve q_trial - h dalpha - sigma_y(dalpha) = 0 for dalpha >= 0 by Newton's method,
 // safeguarded by bisection (the residual decreases monotonically for hardening laws). h is the
-// elastic stiffness of the equivalent stress against plastic strain: 3 mu for J2 in 3D.
+// elastic stiffness of the equivalent stress against plastic strain: 3 mu for J2 in 3D. sy0 and
+// dsy0: flow(0), which the caller evaluated to decide that the step yields; sy: the flow
+// stress at the returned increment.
 template <class Flow>
-inline double j2_plastic_increment(double q_trial, double h, const Flow &flow, double &sy)
+inline double j2_plastic_increment(double q_trial, double h, const Flow &flow, double sy0,
+                                   double dsy0, double &sy)
 {
   double lo = 0.0, hi = q_trial / h;
   double dsy;
-  flow(0.0, sy, dsy);
-  double da = (q_trial - sy) / (h + dsy);
+  double da = (q_trial - sy0) / (h + dsy0);
   if (!(da > lo && da < hi)) da = 0.5 * (lo + hi);
   for (int it = 0; it < 60; ++it) {
     flow(da, sy, dsy);
@@ -50,10 +52,10 @@ inline double j2_plastic_increment(double q_trial, double h, const Flow &flow, d
       lo = da;
     else
       hi = da;
-    if (std::fabs(g) <= 1e-14 * q_trial) break;
+    if (std::fabs(g) <= 1e-14 * q_trial) return da;
     double next = da + g / (h + dsy);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (next == da) break;
+    if (next == da) return da;
     da = next;
   }
   flow(da, sy, dsy);
@@ -73,7 +75,7 @@ inline bool j2_radial_return(double q_trial, double mu, const Flow &flow, J2Resu
   out.sigma_y = 0.0;
   shrink = 1.0;
   if (!(q_trial > sy0)) return false;
-  out.dalpha = j2_plastic_increment(q_trial, 3.0 * mu, flow, out.sigma_y);
+  out.dalpha = j2_plastic_increment(q_trial, 3.0 * mu, flow, sy0, dsy0, out.sigma_y);
   shrink = 1.0 - 3.0 * mu * out.dalpha / q_trial;
   return true;
 }

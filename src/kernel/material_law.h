@@ -25,10 +25,7 @@ struct MaterialLaw {
   // the committed plastic strain alpha_n and temperature T_n, over a step dt
   template <class Body> auto with_flow(double alpha_n, double T_n, double dt, Body &&body) const
   {
-    if (flow == Flow::johnson_cook)
-      return body([&](double da, double &sy, double &dsy) {
-        jc.eval_increment(alpha_n, da, dt, T_n, sy, dsy);
-      });
+    if (flow == Flow::johnson_cook) return body(jc.increment(alpha_n, dt, T_n));
     return body([&](double da, double &sy, double &dsy) { curve.eval(alpha_n + da, sy, dsy); });
   }
 

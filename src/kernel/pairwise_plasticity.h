@@ -36,7 +36,7 @@ inline PairwisePlasticResult pairwise_return(double sum_w_ee, double n0, int d, 
   if (!(q_trial > sy0)) return r;
   const double h = 2.0 * d / (d - 1) * mu;
   double sy;
-  r.dalpha = j2_plastic_increment(q_trial, h, flow, sy);
+  r.dalpha = j2_plastic_increment(q_trial, h, flow, sy0, dsy0, sy);
   r.delta = h * r.dalpha / q_trial;
   r.sigma_y = sy;
   return r;
