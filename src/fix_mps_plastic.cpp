@@ -19,7 +19,7 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixMPSPlastic::FixMPSPlastic(LAMMPS *lmp, int narg, char **arg)
-    : Fix(lmp, narg, arg), state(nullptr), trial(nullptr), output(nullptr),
+    : Fix(lmp, narg, arg), state(nullptr), trial(nullptr), last_increment(nullptr), output(nullptr),
       initial_temperature(0.0), failure_strain(0.0), hardening(Hardening::automatic),
       pairwise(false), fixref(nullptr)
 {
@@ -51,6 +51,7 @@ FixMPSPlastic::FixMPSPlastic(LAMMPS *lmp, int narg, char **arg)
   }
   if (igroup != 0) error->all(FLERR, "fix mps/plastic must be defined for group all");
   restart_peratom = 1;
+  maxexchange = NVALUES + 1; // the committed state and the last increment
   scalar_flag = 1;
   extscalar = 1;
   global_freq = 1;
@@ -70,6 +71,7 @@ FixMPSPlastic::~FixMPSPlastic()
   memory->destroy(state);
   memory->destroy(trial);
   memory->destroy(output);
+  memory->destroy(last_increment);
 }
 
 int FixMPSPlastic::setmask()
@@ -128,6 +130,7 @@ void FixMPSPlastic::init_state(int i)
   s[mps::plastic::temperature] = initial_temperature > 0.0 ? initial_temperature : -1.0;
   s[mps::plastic::work] = 0.0;
   memcpy(trial[i], s, NVALUES * sizeof(double));
+  last_increment[i] = 0.0;
   set_temperature(i);
 }
 
@@ -147,7 +150,10 @@ void FixMPSPlastic::set_arrays(int i)
 void FixMPSPlastic::initial_integrate(int)
 {
   const int nlocal = atom->nlocal;
-  for (int i = 0; i < nlocal; i++) memcpy(state[i], trial[i], NVALUES * sizeof(double));
+  for (int i = 0; i < nlocal; i++) {
+    last_increment[i] = trial[i][mps::plastic::alpha] - state[i][mps::plastic::alpha];
+    memcpy(state[i], trial[i], NVALUES * sizeof(double));
+  }
   // the pairwise formulation keeps a plastic extension per bond
   if (pairwise && fixref)
     fixref->copy_pair_value(mps::bond::trial_extension, mps::bond::committed_extension);
@@ -168,7 +174,7 @@ double FixMPSPlastic::compute_scalar()
 
 double FixMPSPlastic::memory_usage()
 {
-  return (2.0 * NVALUES + 2.0) * atom->nmax * sizeof(double);
+  return (2.0 * NVALUES + 3.0) * atom->nmax * sizeof(double);
 }
 
 void FixMPSPlastic::grow_arrays(int nmax)
@@ -176,6 +182,7 @@ void FixMPSPlastic::grow_arrays(int nmax)
   memory->grow(state, nmax, NVALUES, "mps/plastic:state");
   memory->grow(trial, nmax, NVALUES, "mps/plastic:trial");
   memory->grow(output, nmax, 2, "mps/plastic:output");
+  memory->grow(last_increment, nmax, "mps/plastic:last_increment");
   array_atom = output;
 }
 
@@ -183,25 +190,29 @@ void FixMPSPlastic::copy_arrays(int i, int j, int /*delflag*/)
 {
   memcpy(state[j], state[i], NVALUES * sizeof(double));
   memcpy(trial[j], trial[i], NVALUES * sizeof(double));
+  last_increment[j] = last_increment[i];
 }
 
 int FixMPSPlastic::pack_exchange(int i, double *buf)
 {
   for (int k = 0; k < NVALUES; k++) buf[k] = state[i][k];
-  return NVALUES;
+  buf[NVALUES] = last_increment[i];
+  return NVALUES + 1;
 }
 
 int FixMPSPlastic::unpack_exchange(int nlocal, double *buf)
 {
   for (int k = 0; k < NVALUES; k++) state[nlocal][k] = trial[nlocal][k] = buf[k];
-  return NVALUES;
+  last_increment[nlocal] = buf[NVALUES];
+  return NVALUES + 1;
 }
 
 int FixMPSPlastic::pack_restart(int i, double *buf)
 {
-  buf[0] = NVALUES + 1;
+  buf[0] = NVALUES + 2;
   for (int k = 0; k < NVALUES; k++) buf[k + 1] = state[i][k];
-  return NVALUES + 1;
+  buf[NVALUES + 1] = last_increment[i];
+  return NVALUES + 2;
 }
 
 void FixMPSPlastic::unpack_restart(int nlocal, int nth)
@@ -209,6 +220,8 @@ void FixMPSPlastic::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  m++;
+  const int count = static_cast<int>(extra[nlocal][m++]);
   for (int k = 0; k < NVALUES; k++) state[nlocal][k] = trial[nlocal][k] = extra[nlocal][m++];
+  // files written before the last increment was kept hold NVALUES + 1 values
+  last_increment[nlocal] = count > NVALUES + 1 ? extra[nlocal][m] : 0.0;
 }

@@ -46,8 +46,8 @@ class FixMPSPlastic : public Fix {
   int unpack_exchange(int, double *) override;
   int pack_restart(int, double *) override;
   void unpack_restart(int, int) override;
-  int size_restart(int) override { return NVALUES + 1; }
-  int maxsize_restart() override { return NVALUES + 1; }
+  int size_restart(int) override { return NVALUES + 2; }
+  int maxsize_restart() override { return NVALUES + 2; }
 
   // committed and trial rows, named in src/kernel/plastic_state.h (mps::plastic)
   static constexpr int NVALUES = mps::plastic::size;
@@ -55,6 +55,9 @@ class FixMPSPlastic : public Fix {
   double **trial;
   // a particle that carries no stress this step (detached) keeps its committed state
   void keep_state(int i);
+  // per atom: the equivalent plastic strain increment of the last step, where the next
+  // return's iteration starts (moves with the atom, and in restart files)
+  double *last_increment;
   double **output;            // per-atom array for dumps: equivalent plastic strain, temperature
   double initial_temperature; // <= 0: each material's reference temperature
   double failure_strain;      // > 0: particles reaching this plastic strain are detached

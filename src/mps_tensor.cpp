@@ -154,6 +154,7 @@ MPSPassReport MPSTensor::particle_pass(const MPSTally &tally, bool reuse_frozen)
   double **fref = model.ref->fref;
   double **state = PLASTIC ? model.plastic->state : nullptr;
   double **trial = PLASTIC ? model.plastic->trial : nullptr;
+  const double *last_increment = PLASTIC ? model.plastic->last_increment : nullptr;
   const double *volume = fam.volume;
   const double dt = update->dt;
   const bool limit_due = estimator.due();
@@ -210,7 +211,8 @@ MPSPassReport MPSTensor::particle_pass(const MPSTally &tally, bool reuse_frozen)
       // plane strain: F and tau are block diagonal, so the in-plane block of P = tau F^-T
       // needs only the in-plane blocks
       ok = mps::particle_stress<PLASTIC>(law, Fm, PLASTIC ? state[i] : nullptr,
-                                         PLASTIC ? trial[i] : nullptr, dt, volume[i], tau, W) &&
+                                         PLASTIC ? trial[i] : nullptr, dt, volume[i], tau, W,
+                                         PLASTIC ? last_increment[i] : 0.0) &&
            (D == 2 ? mps::first_piola<2>(mps::in_plane(F3), mps::in_plane(tau), P2)
                    : mps::first_piola<3>(F3, tau, P3));
       if (ok) {

@@ -23,6 +23,9 @@ namespace mps {
 struct J2State {
   Mat<3> cp_inv = Mat<3>::identity();
   double alpha = 0.0;
+  // where the return's Newton iteration starts: the particle's increment of the last step (the
+  // rate changes little from step to step); 0: from the elastic predictor
+  double guess = 0.0;
 };
 
 struct J2Result {
@@ -39,11 +42,11 @@ struct J2Result {
 // stress at the returned increment.
 template <class Flow>
 inline double j2_plastic_increment(double q_trial, double h, const Flow &flow, double sy0,
-                                   double dsy0, double &sy)
+                                   double dsy0, double &sy, double guess = 0.0)
 {
   double lo = 0.0, hi = q_trial / h;
   double dsy;
-  double da = (q_trial - sy0) / (h + dsy0);
+  double da = guess > 0.0 && guess < hi ? guess : (q_trial - sy0) / (h + dsy0);
   if (!(da > lo && da < hi)) da = 0.5 * (lo + hi);
   for (int it = 0; it < 60; ++it) {
     flow(da, sy, dsy);
@@ -67,7 +70,7 @@ inline double j2_plastic_increment(double q_trial, double h, const Flow &flow, d
 // the yield surface.
 template <class Flow>
 inline bool j2_radial_return(double q_trial, double mu, const Flow &flow, J2Result &out,
-                             double &shrink)
+                             double &shrink, double guess = 0.0)
 {
   double sy0, dsy0;
   flow(0.0, sy0, dsy0);
@@ -75,7 +78,7 @@ inline bool j2_radial_return(double q_trial, double mu, const Flow &flow, J2Resu
   out.sigma_y = 0.0;
   shrink = 1.0;
   if (!(q_trial > sy0)) return false;
-  out.dalpha = j2_plastic_increment(q_trial, 3.0 * mu, flow, sy0, dsy0, out.sigma_y);
+  out.dalpha = j2_plastic_increment(q_trial, 3.0 * mu, flow, sy0, dsy0, out.sigma_y, guess);
   shrink = 1.0 - 3.0 * mu * out.dalpha / q_trial;
   return true;
 }
@@ -93,7 +96,7 @@ inline bool j2_return_series(const Mat<3> &F, const Sym &eps, double bulk, doubl
   const double q_trial = std::sqrt(1.5 * sym_norm2(dev));
 
   double shrink;
-  if (j2_radial_return(q_trial, mu, flow, out, shrink)) {
+  if (j2_radial_return(q_trial, mu, flow, out, shrink, state.guess)) {
     for (double &e : dev.s) e *= shrink;
     // be = exp(2 eps) = exp(2 lnJ / 3) exp(dev / mu)
     Sym M, E;
@@ -130,7 +133,7 @@ inline bool j2_return_spectral(const Mat<3> &F, const Mat<3> &be, double bulk, d
   const double q_trial = std::sqrt(1.5 * (dev[0] * dev[0] + dev[1] * dev[1] + dev[2] * dev[2]));
 
   double shrink;
-  if (j2_radial_return(q_trial, mu, flow, out, shrink)) {
+  if (j2_radial_return(q_trial, mu, flow, out, shrink, state.guess)) {
     for (int a = 0; a < 3; ++a) {
       dev[a] *= shrink;
       eps[a] = lnJ / 3.0 + dev[a] / (2.0 * mu);

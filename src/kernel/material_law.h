@@ -42,10 +42,12 @@ struct MaterialLaw {
 
 // Kirchhoff stress tau and strain energy density W of a particle with material deformation
 // gradient F: neo-Hookean, or (PLASTIC) the finite-strain J2 return from the committed state
-// row to the trial row. False if the particle is inverted.
+// row to the trial row, its iteration started from guess (the last step's increment; 0: none).
+// False if the particle is inverted.
 template <bool PLASTIC>
 inline bool particle_stress(const MaterialLaw &law, const Mat<3> &F, const double *state,
-                            double *trial, double dt, double volume, Mat<3> &tau, double &W)
+                            double *trial, double dt, double volume, Mat<3> &tau, double &W,
+                            double guess = 0.0)
 {
   if constexpr (!PLASTIC) {
     return neo_hookean<3>(F, law.elastic.bulk, law.elastic.mu, tau, W);
@@ -53,6 +55,7 @@ inline bool particle_stress(const MaterialLaw &law, const Mat<3> &F, const doubl
     J2State js;
     js.cp_inv = plastic::load_cp_inv(state);
     js.alpha = state[plastic::alpha];
+    js.guess = guess;
     J2Result r;
     const bool ok = law.with_flow(
         state[plastic::alpha], state[plastic::temperature], dt, [&](const auto &flow) {

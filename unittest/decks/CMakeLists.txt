@@ -138,7 +138,11 @@ endforeach()
 # and on 4 ranks; then `rerun` of that reference dump, whose strain columns must come out again.
 # Tolerance: positions as above; strains, plastic strain 1e-12 absolute; temperature 1e-6 K;
 # stress 10 Pa (1e-8 of its ~1e9 Pa scale). The rerun reads positions printed with 15 digits,
-# so its strains differ by ~1e-13 from the run's (measured 9e-14).
+# so its strains differ by ~1e-13 from the run's (measured 9e-14). The frictional contact makes
+# the run sensitive to round-off: when the J2 return's Newton iteration began to start from the
+# last increment (18 Dec 2026; the increment itself changes by 1e-12), a stick/slip decision
+# flipped at step ~150 and the tensor run's plastic strain moved by 2e-6 at step 300 (without
+# friction it stays at 3e-12), so impact_strain.tensor.dump was made again then.
 foreach(form tensor pairwise)
   set(ref reference/impact_strain.${form}.dump)
   set(stress "--col c_s[8]:0:10 --col c_s[9]:0:10 --col c_s[10]:0:10 --col c_s[11]:0:10")

@@ -621,3 +621,47 @@ TEST(J2, SeriesRangeAndFallback)
   ASSERT_TRUE(step(diag(s, s, s), perfect, state, out));
   for (int a = 0; a < 3; ++a) EXPECT_NEAR(out.tau[a][a], bulk * std::log(0.8), 1e-6 * bulk);
 }
+
+// The Newton iteration started from a guess (the particle's last increment) ends at the same
+// increment as from the elastic predictor, and a guess at the solution saves most evaluations:
+// Johnson-Cook copper at 2000 1/s, whose rate term makes the predictor's start poor.
+TEST(J2, WarmStartConvergesToTheSameIncrementInFewerEvaluations)
+{
+  mps::JohnsonCookHardening jc;
+  jc.p.A = 90e6;
+  jc.p.B = 292e6;
+  jc.p.n = 0.31;
+  jc.p.C = 0.025;
+  jc.p.m = 1.09;
+  jc.p.rate0 = 1.0;
+  jc.T_ref = 298;
+  jc.T_melt = 1356;
+  const double h = 3.0 * mu, dt = 2e-8;
+  for (const double alpha_n : {0.0005, 0.003, 0.3}) {
+    const auto law = jc.increment(alpha_n, dt, 320.0);
+    int calls = 0;
+    auto flow = [&](double da, double &sy, double &dsy) {
+      calls++;
+      law(da, sy, dsy);
+    };
+    const double expect = 4e-5; // 2000 1/s over dt
+    double sy, dsy, sy0, dsy0;
+    law(expect, sy, dsy);
+    const double q = sy + h * expect; // the trial stress that yields by exactly `expect`
+    law(0.0, sy0, dsy0);
+    calls = 0;
+    const double cold = mps::j2_plastic_increment(q, h, flow, sy0, dsy0, sy);
+    const int cold_calls = calls;
+    for (const double guess : {expect, 1.05 * expect, 0.9 * expect}) {
+      calls = 0;
+      const double warm = mps::j2_plastic_increment(q, h, flow, sy0, dsy0, sy, guess);
+      EXPECT_NEAR(warm, cold, 1e-12 * cold) << "alpha_n " << alpha_n << " guess " << guess;
+      EXPECT_NEAR(q - h * warm - sy, 0.0, 1e-13 * q);
+      EXPECT_LT(calls, cold_calls) << "alpha_n " << alpha_n << " guess " << guess;
+    }
+    EXPECT_NEAR(cold, expect, 1e-12 * expect);
+    calls = 0;
+    mps::j2_plastic_increment(q, h, flow, sy0, dsy0, sy, expect);
+    EXPECT_LE(calls, 2);
+  }
+}
