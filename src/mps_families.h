@@ -40,7 +40,6 @@ class MPSFamilies : protected Pointers {
     const std::vector<mps::Material> *materials;
     int fixed_groupbit; // particles held fixed (0: none)
     bool bond_lengths;  // keep |X_ij| per bond (pairwise formulation)
-    bool updates;       // the reference may be moved (keyword update)
   };
 
   MPSFamilies(LAMMPS *lmp, MPSForwarder *courier);
@@ -57,7 +56,6 @@ class MPSFamilies : protected Pointers {
   bool stale() const;
   // with a failure strain: a bonded particle reached it (collective)
   bool failure_pending() const;
-  void invalidate() { stamp = -1; }
   // map to local indices, weights, formulation geometry, detachment, fixed-group flags
   void refresh(MPSFormulation &formulation);
   // reference to the current configuration; defgrad: each particle's material deformation

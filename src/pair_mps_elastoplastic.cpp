@@ -262,7 +262,7 @@ void PairMPSElastoplastic::init_style()
   estimator.init(wave_speed, type_spacing);
 
   families->init({set.weight, set.break_factor, re_pair, type_body, type_spacing, type_material,
-                  &mat, fixed_groupbit, !set.tensor(), set.update > 0.0},
+                  &mat, fixed_groupbit, !set.tensor()},
                  fixref, plastic);
   const MPSModel model{set,    &materials->laws, type_material, families.get(), &estimator,
                        fixref, plastic,          this,          keep_fields};
