@@ -228,8 +228,11 @@ MPSPassReport MPSTensor::particle_pass(const MPSTally &tally, bool reuse_frozen)
       if (report.bad == 0 || tag[i] < report.bad) {
         report.bad = tag[i];
         report.message = fmt::format("Step {}: atom {} is inverted (det F = {:.6g} <= 0): the "
-                                     "time step is too large or the particle was crushed",
-                                     update->ntimestep, tag[i], material_jacobian(i, F));
+                                     "time step is too large or the particle was crushed{}",
+                                     update->ntimestep, tag[i], material_jacobian(i, F),
+                                     fref ? ", or its updated family has lost a direction (see "
+                                            "the warnings about stretched particles)"
+                                          : "");
       }
       continue;
     }

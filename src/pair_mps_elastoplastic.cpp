@@ -12,6 +12,8 @@
 #include "mps_formulation.h"
 #include "mps_materials.h"
 
+#include "kernel/stable_step.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
@@ -260,6 +262,7 @@ void PairMPSElastoplastic::init_style()
           MAX(law.elastic.c_p, std::sqrt(law.elastic.mu * (dim + 2) / law.data.density));
   }
   estimator.init(wave_speed, type_spacing);
+  warned_reach = false;
 
   families->init({set.weight, set.break_factor, re_pair, type_body, type_spacing, type_material,
                   &mat, fixed_groupbit, !set.tensor()},
@@ -453,6 +456,7 @@ bool PairMPSElastoplastic::update_due(double max_distortion2) const
 // exceeds the estimate, which follows the compression through fref)
 void PairMPSElastoplastic::update_reference()
 {
+  warn_reach(form->kept_deformation());
   families->update_reference(form->kept_deformation(), *form);
   nupdates++;
   const int *type = atom->type;
@@ -470,6 +474,48 @@ void PairMPSElastoplastic::update_reference()
                    "pair mps/elastoplastic: reference update {} at step {}: nearest partners "
                    "{:.4g} l0 apart, stable dt estimate {:.6g}\n",
                    nupdates, update->ntimestep, all[0], all[1]);
+}
+
+// At a reference update (defgrad: the material deformation gradients the reference takes), a
+// family is rebuilt from the particles within break * re now (the neighbour list and the
+// ghosts reach no further): along a direction the material has stretched by more than
+// break * re / l0, even the particle's nearest neighbours of the initial lattice lie beyond
+// that, and the new family loses that direction (examples/taylor/in.strip, doc/validation.md
+// 6.3). Say so once per run, naming the particle that is furthest past it (collective).
+void PairMPSElastoplastic::warn_reach(const double *const *defgrad)
+{
+  if (warned_reach) return;
+  struct {
+    double excess;
+    int tag;
+  } mine = {0.0, 0}, most;
+  double stretch = 0.0, reach = 0.0;
+  const int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (families->empty(i)) continue;
+    mps::Mat<3> F;
+    memcpy(&F.a[0][0], defgrad[i], 9 * sizeof(double));
+    const double lambda = mps::largest_stretch(F);
+    const double r = set.break_factor * re_pair[type[i]][type[i]] / type_spacing[type[i]];
+    if (lambda / r > mine.excess) {
+      mine = {lambda / r, static_cast<int>(atom->tag[i])};
+      stretch = lambda;
+      reach = r;
+    }
+  }
+  MPI_Allreduce(&mine, &most, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  if (most.excess <= 1.0) return;
+  warned_reach = true;
+  double values[2] = {stretch, reach};
+  MPI_Bcast(values, 2, MPI_DOUBLE, mps_lowest_tag(lmp, most.tag == mine.tag ? mine.tag : 0).rank,
+            world);
+  if (comm->me == 0)
+    error->warning(FLERR,
+                   "Step {}: atom {} is stretched {:.3g} times along one direction since the "
+                   "start, beyond the reach of its updated family, break * re / l0 = {:.3g}: "
+                   "along it the family has lost even its nearest initial neighbours, which can "
+                   "invert particles (raise break; doc/validation.md 6.3)",
+                   update->ntimestep, most.tag, values[0], values[1]);
 }
 
 void PairMPSElastoplastic::contact_forces(bool ev, bool vir)

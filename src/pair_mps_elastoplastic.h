@@ -106,6 +106,8 @@ class PairMPSElastoplastic : public Pair, public MPSForwarder {
   void internal_forces(int eflag, int vflag);
   bool update_due(double max_distortion2) const;
   void update_reference();
+  void warn_reach(const double *const *defgrad);
+  bool warned_reach = false; // warn_reach() spoke in this run
   void contact_forces(bool eflag, bool vflag);
 };
 

@@ -44,21 +44,41 @@ inline double smallest_eigenvalue(const Mat<2> &C)
   return m - std::sqrt(h * h + C.a[0][1] * C.a[0][1]);
 }
 
-// closed form: the smallest root m + 2 p cos(phi + 2 pi / 3) of the characteristic cubic
-inline double smallest_eigenvalue(const Mat<3> &C)
+// The characteristic cubic of a symmetric C in trigonometric form: the eigenvalues are
+// m + 2 p cos(phi + 2 pi k / 3), k = 0, 1, 2 (k = 0 the largest, k = 1 the smallest); false
+// (and p = 0) when C is a multiple of the identity, all three then m.
+inline bool cubic_form(const Mat<3> &C, double &m, double &p, double &phi)
 {
-  const double m = (C.a[0][0] + C.a[1][1] + C.a[2][2]) / 3.0;
+  m = (C.a[0][0] + C.a[1][1] + C.a[2][2]) / 3.0;
   const double b00 = C.a[0][0] - m, b11 = C.a[1][1] - m, b22 = C.a[2][2] - m;
   const double b01 = C.a[0][1], b02 = C.a[0][2], b12 = C.a[1][2];
   const double p2 =
       (b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * (b01 * b01 + b02 * b02 + b12 * b12)) / 6.0;
-  if (!(p2 > 0.0)) return m;
-  const double p = std::sqrt(p2);
+  p = 0.0;
+  phi = 0.0;
+  if (!(p2 > 0.0)) return false;
+  p = std::sqrt(p2);
   const double det =
       b00 * (b11 * b22 - b12 * b12) - b01 * (b01 * b22 - b12 * b02) + b02 * (b01 * b12 - b11 * b02);
   double r = 0.5 * det / (p2 * p);
   r = r < -1.0 ? -1.0 : (r > 1.0 ? 1.0 : r);
-  return m + 2.0 * p * std::cos(std::acos(r) / 3.0 + 2.0943951023931954923);
+  phi = std::acos(r) / 3.0;
+  return true;
+}
+
+inline double smallest_eigenvalue(const Mat<3> &C)
+{
+  double m, p, phi;
+  if (!cubic_form(C, m, p, phi)) return m;
+  return m + 2.0 * p * std::cos(phi + 2.0943951023931954923);
+}
+
+// The largest principal stretch of F: sqrt of the largest eigenvalue of C = F^T F.
+inline double largest_stretch(const Mat<3> &F)
+{
+  double m, p, phi;
+  const double e = cubic_form(right_cauchy_green(F), m, p, phi) ? m + 2.0 * p * std::cos(phi) : m;
+  return std::sqrt(e > 0.0 ? e : 0.0);
 }
 
 // Running minimum of the stable step l0 lambda_min / w over particles, w = c + |v| the particle's

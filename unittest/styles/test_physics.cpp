@@ -551,3 +551,38 @@ TEST_F(MPSReferenceUpdate, EnergyIsTalliedOnce)
   EXPECT_NEAR(pe[1], pe[0], 1e-9 * pe[0]);
   EXPECT_LT(max_abs_difference(f[1], f[0]), 1e-9 * max_norm(f[0]));
 }
+
+// The reference moves to a block stretched along 22.5 degrees (between the lattice directions,
+// so the nearest neighbours are stretched less and stay bonded): beyond break * re / l0 = 2.25
+// (the defaults) the rebuilt families cannot reach the nearest initial neighbours along the
+// stretch, and the style says so, naming the stretch and the reach; at 2.0 it says nothing.
+TEST_F(MPSReferenceUpdate, StretchBeyondTheFamiliesReachWarns)
+{
+  const double c = std::cos(std::acos(-1.0) / 8), s = std::sin(std::acos(-1.0) / 8);
+  for (const double stretch : {2.0, 2.35}) {
+    const std::string log = temp_path("reach.log");
+    open(log);
+    load_plugin();
+    make_2d_block(12, 8);
+    set_pair("tensor plane_strain update 0.3");
+    command("run 0");
+    // F = R diag(stretch, 1/stretch) R^T, R the rotation by 22.5 degrees
+    const double a = stretch, b = 1.0 / stretch;
+    map_positions({Vec3{a * c * c + b * s * s, (a - b) * c * s, 0},
+                   Vec3{(a - b) * c * s, a * s * s + b * c * c, 0}, Vec3{0, 0, 1}});
+    try {
+      command("run 0"); // the families left may not span the plane: any outcome but a crash
+    } catch (LAMMPS_NS::LAMMPSException &) {
+    }
+    close();
+    const std::string text = read_text_file(log);
+    remove_file(log);
+    const std::string warning = " times along one direction since the start, beyond the reach "
+                                "of its updated family, break \\* re / l0 = 2\\.25";
+    if (stretch > 2.25)
+      EXPECT_THAT(text, ::testing::ContainsRegex(
+                            "WARNING: Step 0: atom [0-9]+ is stretched 2\\.35" + warning));
+    else
+      EXPECT_THAT(text, ::testing::Not(::testing::ContainsRegex(warning)));
+  }
+}
