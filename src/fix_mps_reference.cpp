@@ -9,7 +9,8 @@
 #include "domain.h"
 #include "error.h"
 #include "memory.h"
-#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
 
 #include <algorithm>
 #include <cstring>
@@ -18,7 +19,8 @@ using namespace LAMMPS_NS;
 
 FixMPSReference::FixMPSReference(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), built(false), maxpartner(1), npartner(nullptr), partner(nullptr),
-      x0(nullptr), nbroken(0), npairvalues(0), pairvalues(nullptr), fref(nullptr)
+      x0(nullptr), nbroken(0), npairvalues(0), pairvalues(nullptr), fref(nullptr), reach(0.0),
+      reach_wanted(0.0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix MPS_REFERENCE command: it is internal");
   restart_global = 1;
@@ -28,6 +30,9 @@ FixMPSReference::FixMPSReference(LAMMPS *lmp, int narg, char **arg)
   prd0[0] = prd0[1] = prd0[2] = 0.0;
   maxexchange_dynamic = 1;
   maxexchange = 5 + maxpartner;
+  // grow_reach forces a rebuild through next_reneighbor
+  force_reneighbor = 1;
+  next_reneighbor = -1;
 
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -100,41 +105,29 @@ void FixMPSReference::copy_pair_value(int from, int to)
   }
 }
 
-void FixMPSReference::build(NeighList *list, const std::function<bool(int, int)> &keep)
+void FixMPSReference::build(const std::vector<int> &offset, const std::vector<tagint> &ids)
 {
   const int nlocal = atom->nlocal;
   double **x = atom->x;
-  tagint *tag = atom->tag;
 
   int nmax_family = 0;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    int n = 0;
-    for (int jj = 0; jj < list->numneigh[i]; jj++)
-      if (keep(i, list->firstneigh[i][jj] & NEIGHMASK)) n++;
-    nmax_family = MAX(nmax_family, n);
-  }
+  for (int i = 0; i < nlocal; i++) nmax_family = MAX(nmax_family, offset[i + 1] - offset[i]);
   set_maxpartner(MAX(nmax_family, 1));
 
   prd0[0] = domain->xprd;
   prd0[1] = domain->yprd;
   prd0[2] = domain->zprd;
   for (int i = 0; i < nlocal; i++) {
-    npartner[i] = 0;
     if (fref && !built)
       for (int k = 0; k < 9; k++) fref[i][k] = (k % 4 == 0) ? 1.0 : 0.0;
     x0[i][0] = x[i][0];
     x0[i][1] = x[i][1];
     x0[i][2] = x[i][2];
-  }
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = list->firstneigh[i][jj] & NEIGHMASK;
-      if (keep(i, j)) partner[i][npartner[i]++] = tag[j];
-    }
+    tagint *p = partner[i];
+    std::copy(ids.begin() + offset[i], ids.begin() + offset[i + 1], p);
     // ID order makes every sum over a family independent of the domain decomposition
-    std::sort(partner[i], partner[i] + npartner[i]);
+    std::sort(p, p + (offset[i + 1] - offset[i]));
+    npartner[i] = static_cast<int>(std::unique(p, p + (offset[i + 1] - offset[i])) - p);
   }
   // ghosts need the reference positions of their owners at once, before the next borders()
   comm->forward_comm(this);
@@ -244,14 +237,40 @@ int FixMPSReference::unpack_border(int n, int first, double *buf)
   return m;
 }
 
+int FixMPSReference::setmask()
+{
+  return FixConst::PRE_EXCHANGE;
+}
+
+void FixMPSReference::grow_reach(double r)
+{
+  reach_wanted = r;
+  next_reneighbor = update->ntimestep + 1;
+}
+
+// At the rebuild grow_reach asked for (or the setup of the next run, if the run ended first),
+// before the atoms are exchanged and the ghosts made: the ghosts (and the neighbour bins, which
+// cover them) reach the new distance from this rebuild on. What Verlet does after a box change.
+void FixMPSReference::pre_exchange()
+{
+  if (reach_wanted <= 0.0) return;
+  reach = MAX(reach, reach_wanted);
+  reach_wanted = 0.0;
+  next_reneighbor = -1;
+  comm->cutghostuser = MAX(comm->cutghostuser, reach + neighbor->skin);
+  comm->setup();
+  if (neighbor->style) neighbor->setup_bins();
+}
+
 void FixMPSReference::write_restart(FILE *fp)
 {
   if (comm->me == 0) {
-    double list[8] = {1.0,     built ? 1.0 : 0.0, (double)maxpartner,  prd0[0],
-                      prd0[1], prd0[2],           (double)npairvalues, fref ? 1.0 : 0.0};
-    int size = 8 * sizeof(double);
+    // list[0] is the layout version: 2 appends the grown reach
+    double list[9] = {2.0,     built ? 1.0 : 0.0,   (double)maxpartner, prd0[0], prd0[1],
+                      prd0[2], (double)npairvalues, fref ? 1.0 : 0.0,   reach};
+    int size = 9 * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 8, fp);
+    fwrite(list, sizeof(double), 9, fp);
   }
 }
 
@@ -263,6 +282,7 @@ void FixMPSReference::restart(char *buf)
   for (int d = 0; d < 3; d++) prd0[d] = list[3 + d];
   set_pair_values(static_cast<int>(list[6]));
   if (list[7] > 0.5) enable_fref();
+  reach = list[0] > 1.5 ? list[8] : 0.0;
 }
 
 int FixMPSReference::pack_restart(int i, double *buf)

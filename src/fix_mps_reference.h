@@ -13,7 +13,7 @@ FixStyle(MPS_REFERENCE,FixMPSReference);
 
 #include "fix.h"
 
-#include <functional>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -25,7 +25,9 @@ class FixMPSReference : public Fix {
  public:
   FixMPSReference(class LAMMPS *, int, char **);
   ~FixMPSReference() override;
-  int setmask() override { return 0; }
+  int setmask() override;
+  void pre_exchange() override;
+  void setup_pre_exchange() override { pre_exchange(); }
   double memory_usage() override;
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
@@ -42,14 +44,18 @@ class FixMPSReference : public Fix {
   int size_restart(int) override;
   int maxsize_restart() override;
 
-  // Set up families from a full neighbour list; keep(i, j) selects the partners of atom i.
-  void build(class NeighList *list, const std::function<bool(int, int)> &keep);
+  // Set up families: the partners of owned atom i are the IDs ids[offset[i]..offset[i+1]) (in
+  // any order, repeats allowed: periodic images of one partner)
+  void build(const std::vector<int> &offset, const std::vector<tagint> &ids);
   // Drop partner slot k of atom i (a broken bond).
   void drop_partner(int i, int k);
   // Reserve n values per partner (bond state that moves with the family), zero-initialised.
   void set_pair_values(int n);
   // Copy pair value `from` to `to` for every bond of the owned atoms (commit a trial state).
   void copy_pair_value(int from, int to);
+  // Grow the reach of the families (and the ghost cutoff, reach + skin) to r at the next
+  // neighbour-list rebuild, which is forced at the next step (collective: same r on all ranks)
+  void grow_reach(double r);
   // Keep fref, the deformation of each atom's reference configuration from the initial one
   // (identity until the families are rebuilt on the current configuration).
   void enable_fref();
@@ -64,10 +70,14 @@ class FixMPSReference : public Fix {
   int npairvalues;     // values per partner
   double **pairvalues; // [atom][partner slot * npairvalues + value]
   double **fref;       // [atom][9] row-major, owned and ghost atoms; null unless enabled
+  // updated reference: the distance within which every partner is an owned atom or a ghost
+  // (0 until grown: the pair style's break * re)
+  double reach;
 
  private:
   void set_maxpartner(int);
   int nextra_values() const { return fref ? 9 : 0; }
+  double reach_wanted; // applied at the next rebuild (0: none pending)
 };
 
 } // namespace LAMMPS_NS

@@ -9,15 +9,20 @@
 #include "mps_collective.h"
 #include "mps_formulation.h"
 
+#include "kernel/cell_search.h"
+#include "kernel/stable_step.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "math_extra.h"
 #include "memory.h"
+#include "neigh_list.h"
 #include "neighbor.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -81,7 +86,18 @@ void MPSFamilies::build()
   neighbor->build_one(list_family);
   const int *type = atom->type;
   double **x = atom->x;
-  ref->build(list_family, [&](int i, int j) { return joins(i, j, false); });
+  const tagint *tag = atom->tag;
+  std::vector<int> offsets(atom->nlocal + 1, 0);
+  std::vector<tagint> ids;
+  for (int ii = 0; ii < list_family->inum; ii++) {
+    const int i = list_family->ilist[ii];
+    for (int jj = 0; jj < list_family->numneigh[i]; jj++) {
+      const int j = list_family->firstneigh[i][jj] & NEIGHMASK;
+      if (joins(i, j)) ids.push_back(tag[j]);
+    }
+    offsets[i + 1] = static_cast<int>(ids.size());
+  }
+  ref->build(offsets, ids);
   tagint bad = 0;
   for (int i = 0; i < atom->nlocal; i++)
     if (ref->npartner[i] == 0 && (bad == 0 || atom->tag[i] < bad)) bad = atom->tag[i];
@@ -196,6 +212,11 @@ void MPSFamilies::refresh(MPSFormulation &formulation)
   }
   fresh = false;
   stamp = 1;
+  if (cfg.update > 0.0) {
+    bigint all = 0;
+    MPI_Allreduce(&overstretched, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    update_requested = all > 0;
+  }
   bigint newly_detached = 0, all_detached = 0;
   tagint first_detached = 0;
   double first_at[3] = {0.0, 0.0, 0.0};
@@ -230,7 +251,7 @@ void MPSFamilies::mark_frozen()
 }
 
 // local index of each partner (closest image) from the partner IDs, dropping bonds stretched
-// beyond break * re
+// beyond break * re (total Lagrangian) or lost with their partner
 void MPSFamilies::map()
 {
   const int nlocal = atom->nlocal;
@@ -238,7 +259,9 @@ void MPSFamilies::map()
   const int *type = atom->type;
   int *npartner = ref->npartner;
   tagint **ids = ref->partner;
+  const double reach_now = reach();
   int m = 0;
+  overstretched = 0;
   for (int i = 0; i < nlocal; i++) {
     offset[i] = m;
     for (int k = 0; k < npartner[i]; k++) {
@@ -247,8 +270,12 @@ void MPSFamilies::map()
       if (keep) {
         j = domain->closest_image(i, j);
         const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
-        const double rb = cfg.break_factor * cfg.re_pair[type[i]][type[j]];
+        const double rb =
+            cfg.update > 0.0 ? reach_now : cfg.break_factor * cfg.re_pair[type[i]][type[j]];
         keep = dx * dx + dy * dy + dz * dz <= rb * rb;
+        // with an updated reference a bond that outgrew the reach calls for new families at
+        // once; it is still a ghost (it grew by less than the skin since the last map)
+        if (!keep && cfg.update > 0.0) keep = ++overstretched > 0;
       }
       if (!keep) {
         ref->drop_partner(i, k--);
@@ -353,8 +380,9 @@ void MPSFamilies::warn_detached(bigint count, tagint first, const double *at)
 
 // Move the reference configuration to the current one (updated Lagrangian): fref takes the
 // material deformation gradient just computed, and the families are rebuilt from the particles
-// of the same body now within re, with their reference positions, weights and shape tensors.
-// Detached particles stay detached: they take no part in the new families.
+// of the same body now within re in the initial metric, with their reference positions,
+// weights and shape tensors. Detached particles stay detached: they take no part in the new
+// families.
 void MPSFamilies::update_reference(const double *const *defgrad, MPSFormulation &formulation)
 {
   const int nlocal = atom->nlocal;
@@ -366,9 +394,82 @@ void MPSFamilies::update_reference(const double *const *defgrad, MPSFormulation 
   courier->forward(detach_channel());
   comm->forward_comm(ref);
   invert_fref();
-  neighbor->build_one(list_family);
-  ref->build(list_family, [&](int i, int j) { return joins(i, j, true); });
+  std::vector<int> offsets;
+  std::vector<tagint> ids;
+  material_families(offsets, ids);
+  ref->build(offsets, ids);
   refresh(formulation);
+  grow_reach_with_stretch();
+}
+
+// The families of an update: j joins i when either end, pulled back to the initial
+// configuration by its own fref, finds the other within re (the smaller of the two distances:
+// each end's view of the pair, so that a particle stretched along a direction keeps its
+// partners along it). In the current configuration a family is an ellipsoid as long as the
+// stretch times re, so each particle searches as far as its own largest stretch needs, but no
+// further than the reach, within which every partner is an owned atom or a ghost on every
+// domain decomposition. Owned and ghost atoms both search: a ghost stretched towards an owned
+// atom finds it.
+void MPSFamilies::material_families(std::vector<int> &offsets, std::vector<tagint> &ids)
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const int *type = atom->type;
+  const tagint *tag = atom->tag;
+  const double reach_now = reach();
+  std::vector<double> rho(nall, 0.0);
+  for (int a = 0; a < nall; a++) {
+    if (!fref_invertible[a] || detach[a] > 0.5) continue;
+    Mat<3> F;
+    memcpy(&F.a[0][0], ref->fref[a], 9 * sizeof(double));
+    rho[a] = MIN(reach_now, (1.0 + 1e-9) * mps::largest_stretch(F) * cfg.re_max);
+  }
+  std::vector<std::pair<int, tagint>> bonds;
+  mps::search_within(nall, atom->x, rho.data(), cfg.re_max, [&](int a, int b, const double *dx) {
+    if ((a >= nlocal && b >= nlocal) || tag[a] == tag[b] || detach[b] > 0.5) return;
+    if (cfg.type_body[type[a]] != cfg.type_body[type[b]]) return;
+    if (pulled_back(a, dx) >= cfg.re_pair[type[a]][type[b]]) return;
+    if (a < nlocal) bonds.emplace_back(a, tag[b]);
+    if (b < nlocal) bonds.emplace_back(b, tag[a]);
+  });
+  offsets.assign(nlocal + 1, 0);
+  for (const auto &bond : bonds) offsets[bond.first + 1]++;
+  for (int i = 0; i < nlocal; i++) offsets[i + 1] += offsets[i];
+  ids.resize(bonds.size());
+  std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+  for (const auto &bond : bonds) ids[fill[bond.first]++] = bond.second;
+}
+
+// After an update: a family reaches as far as the largest stretch since the start times re,
+// and before the next update the stretch can grow by about the update threshold. When that
+// comes near the reach, the reach (and the ghost cutoff) grows at the next step, with room to
+// spare, up to four times break * re, beyond which bonds break at the reach as in a total-
+// Lagrangian run (collective).
+void MPSFamilies::grow_reach_with_stretch()
+{
+  double stretch = 0.0, all = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (empty(i)) continue;
+    Mat<3> F;
+    memcpy(&F.a[0][0], ref->fref[i], 9 * sizeof(double));
+    stretch = MAX(stretch, mps::largest_stretch(F));
+  }
+  MPI_Allreduce(&stretch, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+  const double now = reach(), ceiling = 4.0 * cfg.break_factor * cfg.re_max;
+  const double needed = all * cfg.re_max * (1.0 + cfg.update);
+  if (needed <= now || now >= ceiling) return;
+  const double grown = MIN(ceiling, 1.25 * needed);
+  ref->grow_reach(grown);
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "pair mps/elastoplastic: the largest stretch since the start is {:.4g}: the "
+                   "families' reach grows from {:.4g} to {:.4g} re at the next step (ghost cutoff "
+                   "{:.6g})\n",
+                   all, now / cfg.re_max, grown / cfg.re_max, grown + neighbor->skin);
+}
+
+double MPSFamilies::reach() const
+{
+  return MAX(cfg.break_factor * cfg.re_max, ref->reach);
 }
 
 double MPSFamilies::nearest_partner(int i) const
@@ -384,38 +485,41 @@ double MPSFamilies::nearest_partner(int i) const
   return d2 == INFINITY ? INFINITY : std::sqrt(d2);
 }
 
-// Distance of a pair separated by dx in the reference configuration, pulled back to the initial
-// configuration by each end's fref and averaged, so that it is symmetric: with an updated
-// reference the families keep the extent, in the material, that re gives them at the start
-// (an ellipsoid in the current configuration, as in adaptive SPH), instead of losing the
-// partners along stretched directions and crowding along compressed ones.
-double MPSFamilies::initial_distance(int i, int j, const double *dx) const
+// Length of dx, a vector of the reference configuration at atom k, in the initial
+// configuration (through fref_k^-1; INFINITY if fref_k is singular)
+double MPSFamilies::pulled_back(int k, const double *dx) const
 {
-  double d = 0.0;
-  for (const int k : {i, j}) {
-    if (!fref_invertible[k]) return INFINITY;
-    const Mat<3> &Rinv = fref_inverse[k];
-    double s = 0.0;
-    for (int a = 0; a < 3; a++) {
-      const double y = Rinv.a[a][0] * dx[0] + Rinv.a[a][1] * dx[1] + Rinv.a[a][2] * dx[2];
-      s += y * y;
-    }
-    d += 0.5 * std::sqrt(s);
+  if (!fref_invertible[k]) return INFINITY;
+  const Mat<3> &Rinv = fref_inverse[k];
+  double s = 0.0;
+  for (int a = 0; a < 3; a++) {
+    const double y = Rinv.a[a][0] * dx[0] + Rinv.a[a][1] * dx[1] + Rinv.a[a][2] * dx[2];
+    s += y * y;
   }
-  return d;
+  return std::sqrt(s);
 }
 
-// Whether j joins the family of i when the families are built: same body and closer than re
-// (at a reference update: by the pulled-back distance, and detached particles stay detached).
-bool MPSFamilies::joins(int i, int j, bool updating) const
+// Distance of a pair separated by dx in the reference configuration, in the initial
+// configuration: the smaller of the two ends' pulled-back distances, so that it is symmetric
+// and a pair joins when either end finds the other within re. With an updated reference the
+// families keep the extent, in the material, that re gives them at the start (an ellipsoid in
+// the current configuration, as in adaptive SPH), instead of losing the partners along
+// stretched directions and crowding along compressed ones. (The average of the two, used
+// before, drops a particle's real neighbours where the two ends' deformations differ: at the
+// impact face of a plane-strain strip, doc/validation.md 6.3.)
+double MPSFamilies::initial_distance(int i, int j, const double *dx) const
+{
+  return MIN(pulled_back(i, dx), pulled_back(j, dx));
+}
+
+// Whether j joins the family of i when the families are built: same body and closer than re.
+bool MPSFamilies::joins(int i, int j) const
 {
   const int *type = atom->type;
   if (cfg.type_body[type[i]] != cfg.type_body[type[j]]) return false;
-  if (updating && (detach[i] > 0.5 || detach[j] > 0.5)) return false;
   double **x = atom->x;
   const double dx[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
   const double re = cfg.re_pair[type[i]][type[j]];
-  if (updating) return initial_distance(i, j, dx) < re;
   return dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2] < re * re;
 }
 

@@ -27,7 +27,8 @@ class MPSFormulation;
 // builds them at the first setup, maps them to local indices (closest image) at every
 // neighbour-list rebuild with their weights, drops bonds stretched beyond break * re, detaches
 // particles that can no longer carry stress, and moves the reference to the current
-// configuration (keyword update). Owns the per-atom volume and the fixed-group flags.
+// configuration (keyword update), rebuilding the families in the material metric with a reach
+// that follows the stretch. Owns the per-atom volume and the fixed-group flags.
 class MPSFamilies : protected Pointers {
  public:
   struct Config {
@@ -40,6 +41,8 @@ class MPSFamilies : protected Pointers {
     const std::vector<mps::Material> *materials;
     int fixed_groupbit; // particles held fixed (0: none)
     bool bond_lengths;  // keep |X_ij| per bond (pairwise formulation)
+    double re_max;      // the largest family radius within a body
+    double update;      // pair_style keyword update (0: total Lagrangian)
   };
 
   MPSFamilies(LAMMPS *lmp, MPSForwarder *courier);
@@ -63,6 +66,8 @@ class MPSFamilies : protected Pointers {
   void update_reference(const double *const *defgrad, MPSFormulation &formulation);
   // the smallest reference distance to a partner of owned atom i (INFINITY: no partner)
   double nearest_partner(int i) const;
+  // how far a family reaches: break * re, grown with the stretch when the reference is updated
+  double reach() const;
 
   mps::FamilyView<float> view() const { return {offset, partner, weight, length}; }
   bool periodic() const;
@@ -83,6 +88,9 @@ class MPSFamilies : protected Pointers {
   unsigned char *frozen = nullptr; // 0 moving, 1 fixed, 2 fixed with a fixed family
   bool coefficients_kept = false;  // the frozen particles' coefficients match the local order
   bool fresh = false;              // built in this run's setup: a degenerate family stops the run
+  // updated reference: a bond is stretched beyond the reach, so the reference must move at this
+  // force evaluation (collective)
+  bool update_requested = false;
 
  private:
   MPSForwarder *courier;
@@ -98,16 +106,20 @@ class MPSFamilies : protected Pointers {
   double *length = nullptr; // |X_ij| (bond_lengths only)
   double *detach = nullptr; // 1: detach (owned and ghost, the detach channel)
   bigint stamp = -1;        // -1: stale
+  bigint overstretched = 0; // bonds beyond the reach at the last map (updated reference)
   bigint detached_in_run = 0, detach_warning_at = 1;
   std::vector<char> had_bonds;
   std::vector<mps::Mat<3>> fref_inverse; // scratch of a refresh, owned and ghost atoms
   std::vector<char> fref_invertible;
 
   void map();
+  void material_families(std::vector<int> &offsets, std::vector<tagint> &ids);
+  void grow_reach_with_stretch();
+  double pulled_back(int k, const double *dx) const;
   int geometry(MPSFormulation &formulation);
   void invert_fref();
   double initial_distance(int i, int j, const double *dx) const;
-  bool joins(int i, int j, bool updating) const;
+  bool joins(int i, int j) const;
   void warn_detached(bigint count, tagint first, const double *at);
   void mark_frozen();
   MPSChannel detach_channel() { return {"detach flags", nullptr, detach, 0, 1}; }

@@ -196,10 +196,6 @@ void PairMPSElastoplastic::init_style()
                    "bin')",
                    neighbor->skin, l0min, 0.3 * l0min);
 
-  // Families reach as far as break_factor * re: ghosts must cover that plus the skin.
-  const double ghost_range = set.break_factor * remax + neighbor->skin;
-  if (comm->cutghostuser < ghost_range) comm->cutghostuser = ghost_range;
-
   // LAMMPS sorts atoms in space (every 1000 steps by default) with bins of half the pair
   // cutoff, but same-body pairs report none (families are not on the perpetual list), which
   // turns sorting off. Half the family reach plus the skin is the bin LAMMPS would use, unless
@@ -218,10 +214,10 @@ void PairMPSElastoplastic::init_style()
                       "criterion is the interface plastic strain)");
   if (have_contact) neighbor->add_request(this, NeighConst::REQ_FULL);
 
+  // the families are built from it at the start (a reference update searches on its own, as
+  // far as each particle's stretch needs)
   auto *req = neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
-  // an updated reference finds its partners by their initial distance: those along stretched
-  // directions lie beyond re now, but within the break distance
-  req->set_cutoff(set.update > 0.0 ? set.break_factor * remax : remax);
+  req->set_cutoff(remax);
   req->set_id(1);
 
   fixed_groupbit = 0;
@@ -240,6 +236,11 @@ void PairMPSElastoplastic::init_style()
         dynamic_cast<FixMPSReference *>(modify->add_fix(fmt::format("{} all {}", FIX_ID, FIX_ID)));
   // on the configuration the families are built from (later runs may compress the body)
   if (!fixref->built) check_particle_volumes();
+
+  // Families reach as far as break_factor * re (further once an updated reference has grown
+  // the reach with the stretch): ghosts must cover that plus the skin.
+  const double ghost_range = MAX(set.break_factor * remax, fixref->reach) + neighbor->skin;
+  if (comm->cutghostuser < ghost_range) comm->cutghostuser = ghost_range;
 
   if (plastic && !set.tensor()) fixref->set_pair_values(mps::bond::size);
   if (set.update > 0.0) fixref->enable_fref();
@@ -265,7 +266,7 @@ void PairMPSElastoplastic::init_style()
   warned_reach = false;
 
   families->init({set.weight, set.break_factor, re_pair, type_body, type_spacing, type_material,
-                  &mat, fixed_groupbit, !set.tensor()},
+                  &mat, fixed_groupbit, !set.tensor(), remax, set.update},
                  fixref, plastic);
   const MPSModel model{set,    &materials->laws, type_material, families.get(), &estimator,
                        fixref, plastic,          this,          keep_fields};
@@ -434,7 +435,8 @@ void PairMPSElastoplastic::internal_forces(int eflag, int vflag)
     const auto report = form->particles(tally, ev, families->coefficients_kept);
     if (estimator.due()) estimator.set_local({report.dt, report.stretch, report.limit_tag});
     mps_collective_error(lmp, report.bad, report.message);
-    if (attempt > 0 || estimator.measuring() || !update_due(report.max_distortion2)) break;
+    if (attempt > 0 || estimator.measuring()) break;
+    if (!families->update_requested && !update_due(report.max_distortion2)) break;
     update_reference();
     // the repeated pass tallies the particles' energies again
     if (ev) ev_init(eflag, vflag);
@@ -477,11 +479,12 @@ void PairMPSElastoplastic::update_reference()
 }
 
 // At a reference update (defgrad: the material deformation gradients the reference takes), a
-// family is rebuilt from the particles within break * re now (the neighbour list and the
-// ghosts reach no further): along a direction the material has stretched by more than
-// break * re / l0, even the particle's nearest neighbours of the initial lattice lie beyond
-// that, and the new family loses that direction (examples/taylor/in.strip, doc/validation.md
-// 6.3). Say so once per run, naming the particle that is furthest past it (collective).
+// family is rebuilt from the particles within the families' reach now (the ghosts reach no
+// further; it grows with the stretch up to four times break * re): along a direction the
+// material has stretched by more than reach / l0, even the particle's nearest neighbours of
+// the initial lattice lie beyond it, and the new family loses that direction, which can invert
+// it (examples/taylor/in.strip, doc/validation.md 6.3). Say so once per run, naming the
+// particle that is furthest past it (collective).
 void PairMPSElastoplastic::warn_reach(const double *const *defgrad)
 {
   if (warned_reach) return;
@@ -496,7 +499,7 @@ void PairMPSElastoplastic::warn_reach(const double *const *defgrad)
     mps::Mat<3> F;
     memcpy(&F.a[0][0], defgrad[i], 9 * sizeof(double));
     const double lambda = mps::largest_stretch(F);
-    const double r = set.break_factor * re_pair[type[i]][type[i]] / type_spacing[type[i]];
+    const double r = families->reach() / type_spacing[type[i]];
     if (lambda / r > mine.excess) {
       mine = {lambda / r, static_cast<int>(atom->tag[i])};
       stretch = lambda;
@@ -512,7 +515,8 @@ void PairMPSElastoplastic::warn_reach(const double *const *defgrad)
   if (comm->me == 0)
     error->warning(FLERR,
                    "Step {}: atom {} is stretched {:.3g} times along one direction since the "
-                   "start, beyond the reach of its updated family, break * re / l0 = {:.3g}: "
+                   "start, beyond the reach of its updated family, {:.3g} l0 (it grows up to four "
+                   "times break * re): "
                    "along it the family has lost even its nearest initial neighbours, which can "
                    "invert particles (raise break; doc/validation.md 6.3)",
                    update->ntimestep, most.tag, values[0], values[1]);

@@ -161,11 +161,13 @@ foreach(form tensor pairwise)
 endforeach()
 
 # Taylor bar (examples/taylor), coarse: 4 particles per radius, 2 ranks, the deck's defaults
-# otherwise (updated reference, update 0.3, hourglass 0.2, dt 0.08 l0/c_P). Bounds looser than
+# otherwise (updated reference, update 0.3, hourglass 0.2, fix mps/dt 0.5; before 18 Dec 2026
+# a fixed 0.08 l0/c_P, which gives the same results to 0.1 % at nr 4). Bounds looser than
 # the issue's (Lf 3 %, Rf 5 %) and stated here, from the errors measured at nr 4 (Wilkins-
-# Guinan: Lf +3.85 %, Rf -13.9 % against the experiment; bilinear: Lf -1.0 %, Rf -7.7 % against
-# converged FE), about 1.5 times each: Wilkins-Guinan Lf 6 %, Rf 20 %; bilinear Lf 3 %, Rf 12 %.
-# Refinement brings them down (doc/validation.md 6.3: bilinear at nr 8 Lf +0.2 %, Rf +0.02 %).
+# Guinan: Lf +3.7 %, Rf -14.7 % against the experiment; bilinear: Lf -1.1 %, Rf -8.9 % against
+# converged FE, since 18 Dec 2026; before, +3.85/-13.9 and -1.0/-7.7 %), about 1.35 times each:
+# Wilkins-Guinan Lf 6 %, Rf 20 %; bilinear Lf 3 %, Rf 12 %.
+# Refinement brings them down (doc/validation.md 6.3: bilinear at nr 8 Lf +0.24 %, Rf -0.55 %).
 set(taylor ${PROJECT_SOURCE_DIR}/examples/taylor)
 mps_add_deck_test(NAME validation.taylor.wilkins.nr4 DECK ${taylor}/in.taylor NP 2
                   VARS "case=wilkins;nr=4;tol_L=6;tol_R=20" CHECK_LOG "MPS CHECK PASS taylor"
@@ -176,8 +178,22 @@ mps_add_deck_test(NAME validation.taylor.bilinear.nr4 DECK ${taylor}/in.taylor N
 # The total-Lagrangian run (no reference update) at its own settings, with the bounds it had:
 # Lf 5 %, Rf 30 % (measured at nr 4: Lf +3.4 %, Rf -24 %), so both paths stay covered.
 mps_add_deck_test(NAME validation.taylor.wilkins.total_lagrangian.nr4 DECK ${taylor}/in.taylor
-                  NP 2 VARS "case=wilkins;nr=4;update=0;hg=0.5;cfl=0.3;tol_L=5;tol_R=30"
+                  NP 2 VARS "case=wilkins;nr=4;update=0;hg=0.5;adapt=0;cfl=0.3;tol_L=5;tol_R=30"
                   CHECK_LOG "MPS CHECK PASS taylor" LABELS validation plastic)
+
+# Plane-strain Taylor strip (examples/taylor/in.strip), the deck's defaults (updated reference,
+# update 0.3, hourglass 0.2, fix mps/dt 0.5; the same with the fixed 0.08 l0/c_P): before the families' reach followed the stretch
+# (18 Dec 2026) a particle inverted at 61 us (nr 4) and 28 us (nr 8); now the strip runs to 80 us
+# and the reach grows (nr 8: from 3 to 12 re). The shape must lie in a band around the values
+# measured at these resolutions (nr 4: length 22.5 mm, largest half-width 10.2 mm; nr 8: 22.0
+# and 11.8 mm; doc/validation.md 6.3): length 21-23.5 mm, half-width 9-13 mm. 2 ranks: the ghosts
+# grow with the reach in the middle of the run.
+mps_add_deck_test(NAME validation.taylor.strip.nr4 DECK ${taylor}/in.strip NP 1 VARS "nr=4"
+                  CHECK_LOG "MPS strip nr 4: length 2(1\\.|2\\.|3\\.[0-4])[0-9]+ mm, largest half-width (9|1[0-2])\\."
+                  CHECK_LOG "the families' reach grows" LABELS validation plastic)
+mps_add_deck_test(NAME validation.taylor.strip.nr8 DECK ${taylor}/in.strip NP 2 VARS "nr=8"
+                  CHECK_LOG "MPS strip nr 8: length 2(1\\.|2\\.|3\\.[0-4])[0-9]+ mm, largest half-width (9|1[0-2])\\."
+                  CHECK_LOG "the families' reach grows" LABELS validation plastic)
 
 # pair_style keyword fixed (in.fixed_group): the held particles skip their force and, where the
 # whole family is held, their stress; the motion must be bitwise that of the run without the

@@ -1,7 +1,8 @@
 # Unit tests of the pure kernels in src/kernel/ (header-only, no LAMMPS): one executable per
 # concept, each test registered with ctest as kernel.<Suite>.<Test>.
 set(MPS_KERNEL_TESTS weight elastic operators tensor pairwise hyperelastic material_file
-    hardening j2 symmetric_eigen stable_step contact pairwise_plasticity family_loops)
+    hardening j2 symmetric_eigen stable_step contact pairwise_plasticity family_loops
+    cell_search)
 
 foreach(name IN LISTS MPS_KERNEL_TESTS)
   add_executable(test_${name} test_${name}.cpp lattice.h)

@@ -554,8 +554,10 @@ TEST_F(MPSReferenceUpdate, EnergyIsTalliedOnce)
 
 // The reference moves to a block stretched along 22.5 degrees (between the lattice directions,
 // so the nearest neighbours are stretched less and stay bonded): beyond break * re / l0 = 2.25
-// (the defaults) the rebuilt families cannot reach the nearest initial neighbours along the
-// stretch, and the style says so, naming the stretch and the reach; at 2.0 it says nothing.
+// (the defaults, the reach before it has grown) the rebuilt families cannot reach the nearest
+// initial neighbours along the stretch, and the style says so, naming the stretch and the
+// reach; at 2.0 it says nothing. Either way the reach then grows with the stretch, and the log
+// says so.
 TEST_F(MPSReferenceUpdate, StretchBeyondTheFamiliesReachWarns)
 {
   const double c = std::cos(std::acos(-1.0) / 8), s = std::sin(std::acos(-1.0) / 8);
@@ -578,11 +580,13 @@ TEST_F(MPSReferenceUpdate, StretchBeyondTheFamiliesReachWarns)
     const std::string text = read_text_file(log);
     remove_file(log);
     const std::string warning = " times along one direction since the start, beyond the reach "
-                                "of its updated family, break \\* re / l0 = 2\\.25";
+                                "of its updated family, 2\\.25 l0";
     if (stretch > 2.25)
       EXPECT_THAT(text, ::testing::ContainsRegex(
                             "WARNING: Step 0: atom [0-9]+ is stretched 2\\.35" + warning));
     else
       EXPECT_THAT(text, ::testing::Not(::testing::ContainsRegex(warning)));
+    EXPECT_THAT(text, ::testing::ContainsRegex("the largest stretch since the start is 2(\\.35)?"
+                                               ": the families' reach grows from 1\\.5 to"));
   }
 }
