@@ -552,6 +552,51 @@ TEST_F(MPSReferenceUpdate, EnergyIsTalliedOnce)
   EXPECT_LT(max_abs_difference(f[1], f[0]), 1e-9 * max_norm(f[0]));
 }
 
+// The reach the families grew to is kept in the restart file: a block stretched twice along
+// 22.5 degrees has its reference moved (the reach grows from 1.5 to 3.25 re, applied at the
+// setup of the next run), then runs with violent thermal velocities (about 1 km/s) that update
+// the reference at |F - I| > 0.01 in the 200 steps. The run continued from a restart file
+// written after the growth is bitwise the uninterrupted one, and its setup shows the grown ghost
+// cutoff; with the reach forgotten at the restart (tried) the positions differ by 1.6e-8 m: the
+// families of the next update are cut at the initial 2.25 l0, while the stretched ones reach
+// 3 l0.
+TEST_F(MPSReferenceUpdate, GrownReachSurvivesARestart)
+{
+  const double c = std::cos(std::acos(-1.0) / 8), s = std::sin(std::acos(-1.0) / 8);
+  const double a = 2.0, b = 0.5;
+  const std::string restart = temp_path("reach.restart"), log = temp_path("reach_restart.log");
+  auto styles = [&]() {
+    set_pair("tensor plane_strain update 0.01");
+    commands({"fix nve all nve", "compute cp all pair mps/elastoplastic",
+              "thermo_style custom step pe c_cp[4]", "timestep 5e-11"});
+  };
+  open();
+  load_plugin();
+  make_2d_block(12, 8);
+  styles();
+  command("run 0");
+  map_positions({Vec3{a * c * c + b * s * s, (a - b) * c * s, 0},
+                 Vec3{(a - b) * c * s, a * s * s + b * c * c, 0}, Vec3{0, 0, 1}});
+  commands({"run 0", "run 0", "velocity all create 1e27 31337 loop geom",
+            "write_restart " + restart, "run 200"});
+  const auto x = positions();
+  const double updates = evaluate("c_cp[4]");
+  EXPECT_GT(updates, 1.0);
+
+  open(log);
+  load_plugin();
+  command("read_restart " + restart);
+  styles();
+  command("run 200");
+  EXPECT_EQ(max_abs_difference(x, positions()), 0.0);
+  close();
+  const std::string text = read_text_file(log);
+  remove_file(log);
+  remove_file(restart);
+  // reach 1.25 x 2 x 1.01 x 1.5 l0 = 3.79 l0 and the skin 1 l0 (before: 1.5 x 1.5 l0 + 1 l0)
+  EXPECT_THAT(text, ::testing::HasSubstr("ghost atom cutoff = 0.0047875"));
+}
+
 // The reference moves to a block stretched along 22.5 degrees (between the lattice directions,
 // so the nearest neighbours are stretched less and stay bonded): beyond break * re / l0 = 2.25
 // (the defaults, the reach before it has grown) the rebuilt families cannot reach the nearest
