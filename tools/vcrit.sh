@@ -6,6 +6,9 @@
 #   F1 = 1.2, F2 = 0.3, T_i = T_R = the material's reference temperature (the deck's state).
 # Usage: tools/vcrit.sh [--case ti_ti|cu_cu|cu_steel] [--lo 100] [--hi 1000] [--tol 25]
 #                       [--lmp PATH] [--plugin PATH] [-- extra lmp -var pairs]
+# The runs are total Lagrangian with the deck's fixed step (-var update 0 -var adapt 0), the path
+# the bonding strains of doc/coldspray.md were calibrated on; "-- -var update 0.3 -var adapt 0.5"
+# runs the updated reference (the deck's default since 18 Dec 2026).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 case=ti_ti lo=100 hi=1000 tol=25
@@ -51,7 +54,7 @@ outcome() { # speed -> rebounded|adhered
   local v=$1 d="$work/v$1"
   mkdir -p "$d"
   (cd "$d" && "$lmp" -in "$here/examples/coldspray/in.coldspray" -var src "$here/examples/coldspray" \
-     -var plugin "$plugin" -var case "$case" -var v "$v" "${extra[@]}" -log log.lammps \
+     -var plugin "$plugin" -var case "$case" -var v "$v" "${extra[@]}" -var update 0 -var adapt 0 -log log.lammps \
      -screen none </dev/null) || { echo "error"; return; }
   sed -n 's/^MPS coldspray [^:]*: \(rebounded\|adhered\) (.*/\1/p' "$d/log.lammps"
 }

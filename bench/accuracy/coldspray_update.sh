@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # The cold-spray decks on the total-Lagrangian and on the updated-reference path (issue 16,
 # item 5): examples/coldspray/in.coldspray (2D, the paper's scaled scenes) and in.coldspray3d
-# (3D, real size), each with -var update 0 and -var update U (default 0.3), at two
-# resolutions, side by side: outcome, coefficient of restitution, flattening ratio, jet length,
-# crater depth, the particle's and the substrate's largest plastic strain and temperature, the
-# updates and the wall time.
+# (3D, real size), each with -var update 0 (the decks' fixed step) and with -var update U
+# (default 0.3) -var adapt 0.5 (fix mps/dt), at two resolutions, side by side: outcome,
+# coefficient of restitution, flattening ratio, jet length, crater depth, the particle's and
+# the substrate's largest plastic strain and temperature, and the wall time.
 #
 # Usage: bench/accuracy/coldspray_update.sh [--lmp PATH] [--np N] [--update U] [--report]
 #                                            [SCENE]...
@@ -57,13 +57,17 @@ run() {
   mkdir -p "$dir"
   if [ "$dim" = 2d ]; then deck=in.coldspray; vars=(-var l0 "$res")
   else deck=in.coldspray3d; vars=(-var n "$res"); fi
+  # the updated reference compresses particles far below l0: it runs with fix mps/dt 0.5 (at
+  # most the decks' fixed step); the total-Lagrangian runs keep the decks' fixed step
+  local adapt=()
+  [ "$update" != 0 ] && adapt=(-var adapt 0.5)
   # a copy: LAMMPS reads its input as it goes
   cp "$REPO/examples/coldspray/$deck" "$dir/$deck"
   local start end
   start=$(date +%s.%N)
   (cd "$dir" && mpirun --oversubscribe -np "$NP" "$LMP_BIN" -in "$deck" \
     -var src "$REPO/examples/coldspray" -var plugin "$PLUGIN" -var case "$case" -var v "$v" \
-    -var update "$update" "${vars[@]}" -log log.lammps > screen.txt 2>&1) || true
+    -var update "$update" "${adapt[@]}" "${vars[@]}" -log log.lammps > screen.txt 2>&1) || true
   end=$(date +%s.%N)
   awk -v a="$start" -v b="$end" 'BEGIN { printf "%.1f\n", b - a }' > "$dir/wall.txt"
   echo "  $dim $case $v m/s res $res update $update: $(grep -h "^MPS coldspray\|^ERROR" "$dir/log.lammps" | head -1)"

@@ -57,8 +57,10 @@ ROWS=(mps_tensor mps_tensor_jc mps_pairwise mps_tensor_yield mps_tensor_jc_yield
 loop_time() { awk '/^Loop time of/ {t=$4} END {print t}' "$1"; }
 run() { # run ROW PLUGIN LOG
   if [ "$1" = coldspray2d ]; then
+    # the scene of the recorded rows: total Lagrangian, fixed step (the deck's defaults before
+    # 18 Dec 2026)
     (cd "$ROOT/examples/coldspray" && "$LMP_BIN" -in in.coldspray -var plugin "$2" \
-       -var time "$TIME" -log "$3" -screen none >/dev/null)
+       -var time "$TIME" -var update 0 -var adapt 0 -log "$3" -screen none >/dev/null)
   else
     (cd "$HERE" && "$LMP_BIN" -in "in.$1" -var N 30 -var steps 200 -var plugin "$2" \
        -log "$3" -screen none >/dev/null)

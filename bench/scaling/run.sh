@@ -52,7 +52,7 @@ run_one() {
   local time; time=$(awk -v s="$STEPS" -v n="$n" 'BEGIN{printf "%.6e", s*0.3*(20e-6/n)/4615.3*1.0000001}')
   (cd "$dir" && /usr/bin/time -f "%M" -o rss.txt "$MPIRUN" --oversubscribe -np "$np" "$LMP_BIN" \
      -in "$DECK" -var src "$ROOT/examples/coldspray" -var plugin "$PLUGIN" -var n "$n" \
-     -var time "$time" -log log.lammps > screen.log 2>&1) || {
+     -var time "$time" -var update 0 -var adapt 0 -log log.lammps > screen.log 2>&1) || {
     echo "run.sh: run n=$n np=$np failed, see $dir/screen.log" >&2; return 1; }
   local atoms loop steps
   read -r loop steps atoms < <(awk '/^Loop time of/{print $4, $9, $12}' "$dir/log.lammps" | tail -1)

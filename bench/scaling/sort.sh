@@ -35,7 +35,7 @@ run_one() {
   shift 2
   mkdir -p "$dir"
   (cd "$dir" && "$MPIRUN" --oversubscribe -np "$np" "$LMP_BIN" -in "$ROOT/examples/coldspray/in.coldspray3d" \
-     -var src "$ROOT/examples/coldspray" -var plugin "$PLUGIN" -var n "$N" -var time "$time" "$@" \
+     -var src "$ROOT/examples/coldspray" -var plugin "$PLUGIN" -var n "$N" -var time "$time" -var update 0 -var adapt 0 "$@" \
      -log log.lammps >screen.log 2>&1 </dev/null) || { echo "sort.sh: $label np $np failed ($dir)" >&2; return 1; }
   awk '/^Loop time of/{print $4, $12}' "$dir/log.lammps" | tail -1
 }

@@ -57,7 +57,10 @@ mps_add_deck_test(NAME validation.plate.energy_10_periods DECK ${elastic}/in.pla
                   LABELS validation TIMEOUT 1200)
 
 # Cold-spray impact (examples/coldspray): titanium on titanium rebounds at 100 m/s and adheres
-# at 600 m/s, with the same outcome on 1, 2 and 4 ranks.
+# at 600 m/s, with the same outcome on 1, 2 and 4 ranks, on the decks' defaults (since 18 Dec
+# 2026 the updated reference, update 0.3, with fix mps/dt 0.5; the paper's outcomes hold on both
+# paths, bench/accuracy/coldspray_update.sh). The tests below that check numbers measured on the
+# total-Lagrangian path (jet lengths, the 1500 m/s runs) set update=0;adapt=0.
 set(coldspray ${PROJECT_SOURCE_DIR}/examples/coldspray)
 foreach(np 1 2 4)
   mps_add_deck_test(NAME validation.coldspray.ti_ti_100.np${np} DECK ${coldspray}/in.coldspray
@@ -74,17 +77,17 @@ endforeach()
 # deck prints the jet length; the two runs are compared by CHECK_LOG on their own values:
 # jet 11.0-11.8 mm without friction, 8.5-9.3 mm with 0.3.
 mps_add_deck_test(NAME validation.coldspray.cu_steel_350.friction0 DECK ${coldspray}/in.coldspray
-                  NP 2 VARS "case=cu_steel;v=350;friction=0.0;expect=adhered"
+                  NP 2 VARS "case=cu_steel;v=350;friction=0.0;update=0;adapt=0;expect=adhered"
                   CHECK_LOG "MPS CHECK PASS coldspray adhered" "jet length 11\\.[0-7][0-9]* mm"
                   LABELS validation coldspray)
 mps_add_deck_test(NAME validation.coldspray.cu_steel_350.friction03 DECK ${coldspray}/in.coldspray
-                  NP 2 VARS "case=cu_steel;v=350;friction=0.3;expect=adhered"
+                  NP 2 VARS "case=cu_steel;v=350;friction=0.3;update=0;adapt=0;expect=adhered"
                   CHECK_LOG "MPS CHECK PASS coldspray adhered" "jet length (8\\.[5-9]|9\\.[0-2])[0-9]* mm"
                   LABELS validation coldspray)
 
-# The 3D deck (examples/coldspray/in.coldspray3d) at 8 particles across the sphere: titanium
-# rebounds at 100 m/s and adheres at 600 m/s on 1, 2 and 4 ranks; real-size copper (Johnson-Cook,
-# heating) adheres at 600 m/s.
+# The 3D deck (examples/coldspray/in.coldspray3d) at 8 particles across the sphere, its defaults
+# (updated reference, fix mps/dt 0.5): titanium rebounds at 100 m/s and adheres at 600 m/s on 1,
+# 2 and 4 ranks; real-size copper (Johnson-Cook, heating) adheres at 600 m/s.
 foreach(np 1 2 4)
   mps_add_deck_test(NAME validation.coldspray3d.ti_ti_100.np${np} DECK ${coldspray}/in.coldspray3d
                     NP ${np} VARS "case=ti_ti;v=100;n=8;expect=rebounded"
@@ -105,17 +108,17 @@ mps_add_deck_test(NAME validation.coldspray3d.cu_cu_600.np2 DECK ${coldspray}/in
 foreach(np 1 2 4)
   mps_add_deck_test(NAME validation.coldspray.ti_ti_1500.failure3.np${np}
                     DECK ${coldspray}/in.coldspray NP ${np}
-                    VARS "case=ti_ti;v=1500;failure=3;expect=adhered"
+                    VARS "case=ti_ti;v=1500;failure=3;update=0;adapt=0;expect=adhered"
                     CHECK_LOG "MPS CHECK PASS coldspray adhered" LABELS validation coldspray)
 endforeach()
 mps_add_deck_test(NAME validation.coldspray.ti_ti_1500.cfl01.np2 DECK ${coldspray}/in.coldspray
-                  NP 2 VARS "case=ti_ti;v=1500;cfl=0.1;expect=adhered"
+                  NP 2 VARS "case=ti_ti;v=1500;cfl=0.1;update=0;adapt=0;expect=adhered"
                   CHECK_LOG "MPS CHECK PASS coldspray adhered" LABELS validation coldspray
                   TIMEOUT 600)
 # ... and with fix mps/dt at 0.5 of the stable estimate (adapt 0.5), which finds that step on its
 # own as the jet is compressed: adheres with the same plastic strains, no failure strain needed.
 mps_add_deck_test(NAME validation.coldspray.ti_ti_1500.adaptive.np2 DECK ${coldspray}/in.coldspray
-                  NP 2 VARS "case=ti_ti;v=1500;adapt=0.5;expect=adhered"
+                  NP 2 VARS "case=ti_ti;v=1500;adapt=0.5;update=0;expect=adhered"
                   CHECK_LOG "MPS CHECK PASS coldspray adhered" LABELS validation coldspray
                   TIMEOUT 600)
 
