@@ -8,6 +8,7 @@
 #   fig6_ti100_<t>us.png, fig7_ti600_<t>us.png  snapshots coloured by equivalent plastic strain
 #                         (0 blue .. 1.5 red) every 10 us (Figs. 6 and 7)
 # Usage: bash make_figures.sh [build dir, default ../../build] (lmp from its CMakeCache).
+# The figures are of the total-Lagrangian path (-var update 0 -var adapt 0), as in the paper.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=$(cd "${1:-$here/../../build}" && pwd)
@@ -23,7 +24,7 @@ run() {
   mkdir -p "$work/$name"
   (cd "$work/$name" && "$lmp" -in "$here/in.coldspray" -var src "$here" \
      -var plugin "$build/mpsplugin.so" -var case "$case" -var v "$v" -var friction "$friction" \
-     -var pictures yes -var dumps yes -log log.lammps -screen none)
+     -var update 0 -var adapt 0 -var pictures yes -var dumps yes -log log.lammps -screen none)
   grep "^MPS" "$work/$name/log.lammps" | grep -v "^MPS CHECK" | sed "s/^/$name: /"
 }
 run cu350 cu_steel 350
