@@ -3,11 +3,11 @@
 # plus a fourth finer mesh and checks (3D wall-frame strip with initial velocity,
 # halved dtmax), then write bench/fe/results_table.md (results.md is the curated copy).
 # One ccx job at a time, one thread.
-#   usage: bench/fe/run_all.sh [WORKDIR]      (default /tmp/fe)
+#   usage: bench/fe/run_all.sh [WORKDIR]      (default build/fe of this clone)
 #   FORCE=1 reruns runs whose .json already exists; CHECKS=0 skips the checks, FINE=0 the n=10 meshes.
 set -u
 here="$(cd "$(dirname "$0")" && pwd)"
-wd="${1:-/tmp/fe}"
+wd="${1:-$(cd "$(dirname "$0")/../.." && pwd)/build/fe}"
 mkdir -p "$wd"
 export OMP_NUM_THREADS=1
 py="python3 $here/taylor_fe.py"

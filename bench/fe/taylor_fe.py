@@ -26,7 +26,7 @@ Set-up (see README.md for why):
     did not converge in ccx 2.20.
 
 Usage:
-  taylor_fe.py run   --problem axi --n 8 --element CAX8 --auto --dt 5e-8 --dtmax 2e-7 [--workdir /tmp/fe]
+  taylor_fe.py run   --problem axi --n 8 --element CAX8 --auto --dt 5e-8 --dtmax 2e-7 [--workdir DIR, default build/fe of this clone]
   taylor_fe.py write ...      (only write the .inp)
   taylor_fe.py parse ...      (re-read an existing run; same options / --job)
   taylor_fe.py table OUT.md RUN.json...   (markdown table)
@@ -521,7 +521,7 @@ def main():
     p.add_argument('--contact-type', choices=['s2s', 'n2s'], default='s2s')
     p.add_argument('--contact-side', action='store_true', help='also put the side surface in the contact')
     p.add_argument('--thick', type=float, default=1e-4, help='plane-strain thickness (any value; results per unit)')
-    p.add_argument('--workdir', default='/tmp/fe')
+    p.add_argument('--workdir', default=os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'build', 'fe'))
     p.add_argument('--job', default=None)
     p.add_argument('--timeout', type=float, default=1500.0)
     args = p.parse_args()
