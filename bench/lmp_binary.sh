@@ -21,3 +21,20 @@ resolve_lmp() {
 absolute_path() {
   echo "$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"
 }
+
+# resolve_plugin: PLUGIN, unless set, from MPS_PLUGIN, else build/mpsplugin.so of this clone,
+# made absolute; stops the script with a message when the file is missing.
+resolve_plugin() {
+  local root
+  root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+  PLUGIN=${PLUGIN:-${MPS_PLUGIN:-$root/build/mpsplugin.so}}
+  [ -f "$PLUGIN" ] || { echo "$(basename "$0"): no plugin $PLUGIN (set MPS_PLUGIN)" >&2; exit 2; }
+  PLUGIN=$(absolute_path "$PLUGIN")
+}
+
+# mpi_env: one OpenMP thread per rank, and Open MPI allowed to run as root (it refuses unless
+# told, and the singleton lmp start-up asks it too).
+mpi_env() {
+  if [ "$(id -u)" = 0 ]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1; fi
+  export OMP_NUM_THREADS=1
+}

@@ -40,15 +40,12 @@ done
   3d:cu_cu:600:12 3d:ti_ti:600:8 3d:ti_ti:600:12)
 
 source "$HERE/../lmp_binary.sh"
-PLUGIN=${MPS_PLUGIN:-$REPO/build/mpsplugin.so}
 if [ "$REPORT" = 0 ]; then
   resolve_lmp
-  [ -f "$PLUGIN" ] || { echo "coldspray_update.sh: no plugin $PLUGIN (set MPS_PLUGIN)" >&2; exit 2; }
-  PLUGIN=$(absolute_path "$PLUGIN")
+  resolve_plugin
 fi
 mkdir -p "$OUT"
-[ "$(id -u)" = 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-export OMP_NUM_THREADS=1
+mpi_env
 
 run() {
   local dim=$1 case=$2 v=$3 res=$4 update=$5 deck vars dir

@@ -44,15 +44,12 @@ done
 [ ${#CASES[@]} -gt 0 ] || CASES=(strip bilinear wilkins fast225 fast316 fast400)
 
 source "$HERE/../lmp_binary.sh"
-PLUGIN=${MPS_PLUGIN:-$REPO/build/mpsplugin.so}
 if [ "$REPORT" = 0 ]; then
   resolve_lmp
-  [ -f "$PLUGIN" ] || { echo "convergence.sh: no plugin $PLUGIN (set MPS_PLUGIN)" >&2; exit 2; }
-  PLUGIN=$(absolute_path "$PLUGIN")
+  resolve_plugin
 fi
 mkdir -p "$OUT"
-[ "$(id -u)" = 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-export OMP_NUM_THREADS=1
+mpi_env
 
 # run CASE NR MODE: one deck run in its own folder
 run() {
