@@ -109,6 +109,13 @@ endforeach()
 #   lmp -in ../in.plastic -var src .. -var plugin mpsplugin.so -var dim D -var form tensor \
 #       -var update 0.02 -var out plastic.D.tensor_update.dump
 # with the tolerances above; 1 and 4 ranks and the restart agree bitwise.
+# plastic.2.tensor_update.dump and plastic.3.tensor_update.dump were made again on 18 Dec 2026
+# (commit 1423628) with that command, because the physics of an update changed, not to make a
+# refactor pass: the families are now chosen and weighted by the smaller of the two ends'
+# pulled-back distances instead of their mean (which dropped real neighbours in the plane-strain
+# strip, doc/validation.md 6.3). Against the old references the velocities move by up to 0.8 m/s
+# of the 50 m/s impact (2D) and 4 m/s (3D, at single particles), the plastic strain by 2e-4 of
+# 0.097.
 foreach(dim 2 3)
   plastic_tolerance(${dim} tol)
   set(ref reference/plastic.${dim}.tensor_update.dump)
