@@ -419,9 +419,7 @@ void MPSFamilies::material_families(std::vector<int> &offsets, std::vector<tagin
   std::vector<double> rho(nall, 0.0);
   for (int a = 0; a < nall; a++) {
     if (!fref_invertible[a] || detach[a] > 0.5) continue;
-    Mat<3> F;
-    memcpy(&F.a[0][0], ref->fref[a], 9 * sizeof(double));
-    rho[a] = MIN(reach_now, (1.0 + 1e-9) * mps::largest_stretch(F) * cfg.re_max);
+    rho[a] = MIN(reach_now, (1.0 + 1e-9) * mps::largest_stretch(ref->fref[a]) * cfg.re_max);
   }
   std::vector<std::pair<int, tagint>> bonds;
   mps::search_within(nall, atom->x, rho.data(), cfg.re_max, [&](int a, int b, const double *dx) {
@@ -448,10 +446,7 @@ void MPSFamilies::grow_reach_with_stretch()
 {
   double stretch = 0.0, all = 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
-    if (empty(i)) continue;
-    Mat<3> F;
-    memcpy(&F.a[0][0], ref->fref[i], 9 * sizeof(double));
-    stretch = MAX(stretch, mps::largest_stretch(F));
+    if (!empty(i)) stretch = MAX(stretch, mps::largest_stretch(ref->fref[i]));
   }
   MPI_Allreduce(&stretch, &all, 1, MPI_DOUBLE, MPI_MAX, world);
   const double now = reach(), ceiling = 4.0 * cfg.break_factor * cfg.re_max;

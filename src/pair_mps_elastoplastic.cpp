@@ -496,9 +496,7 @@ void PairMPSElastoplastic::warn_reach(const double *const *defgrad)
   const int *type = atom->type;
   for (int i = 0; i < atom->nlocal; i++) {
     if (families->empty(i)) continue;
-    mps::Mat<3> F;
-    memcpy(&F.a[0][0], defgrad[i], 9 * sizeof(double));
-    const double lambda = mps::largest_stretch(F);
+    const double lambda = mps::largest_stretch(defgrad[i]);
     const double r = families->reach() / type_spacing[type[i]];
     if (lambda / r > mine.excess) {
       mine = {lambda / r, static_cast<int>(atom->tag[i])};

@@ -81,6 +81,14 @@ inline double largest_stretch(const Mat<3> &F)
   return std::sqrt(e > 0.0 ? e : 0.0);
 }
 
+// The same of a 3x3 F stored row-major (a per-atom fref or deformation gradient row).
+inline double largest_stretch(const double *F)
+{
+  Mat<3> M;
+  for (int k = 0; k < 9; k++) M.a[k / 3][k % 3] = F[k];
+  return largest_stretch(M);
+}
+
 // Running minimum of the stable step l0 lambda_min / w over particles, w = c + |v| the particle's
 // signal speed: keeps the smallest, that particle's stretch and its id (the lowest id among
 // equal steps, so the result does not depend on the order of the particles).

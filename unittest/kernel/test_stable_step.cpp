@@ -65,6 +65,11 @@ TEST(StableStep, SmallestStretchOfRotatedStretches3d)
     EXPECT_NEAR(e, lmin * lmin, 1e-7 * lmax * lmax) << "n " << n;
     const double lo = mps::smallest_eigenvalue_bound(C);
     EXPECT_LE(lo, e + 1e-12) << "the shortcut bound must not exceed the exact value, n " << n;
+    // the largest stretch, also from F stored row-major (the per-atom arrays)
+    double rows[9];
+    for (int k = 0; k < 9; k++) rows[k] = F.a[k / 3][k % 3];
+    EXPECT_NEAR(mps::largest_stretch(F), lmax, 1e-7 * lmax) << "n " << n;
+    EXPECT_EQ(mps::largest_stretch(rows), mps::largest_stretch(F)) << "n " << n;
   }
 }
 
