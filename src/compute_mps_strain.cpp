@@ -22,8 +22,8 @@ using namespace LAMMPS_NS;
 
 // Columns follow the keywords: strain (2D exx eyy exy, 3D exx eyy ezz exy exz eyz), volumetric,
 // vonmises, plastic (eps_p T), stress (2D sxx syy sxy szz, 3D sxx syy szz sxy sxz syz), partners
-// (family size; 0: a detached particle). Without
-// any of the three strain keywords the columns start with strain volumetric vonmises.
+// (family size; 0: a detached particle), contact (touching and bonded pairs with other bodies).
+// Without any of the three strain keywords the columns start with strain volumetric vonmises.
 ComputeMPSStrain::ComputeMPSStrain(LAMMPS *lmp, int narg, char **arg)
     : Compute(lmp, narg, arg), pair(nullptr), plastic(nullptr), nmax(0), values(nullptr)
 {
@@ -42,6 +42,8 @@ ComputeMPSStrain::ComputeMPSStrain(LAMMPS *lmp, int narg, char **arg)
       g = Group::stress;
     else if (strcmp(arg[iarg], "partners") == 0)
       g = Group::partners;
+    else if (strcmp(arg[iarg], "contact") == 0)
+      g = Group::contact;
     else
       error->all(FLERR, "Unknown compute mps/strain keyword '{}'", arg[iarg]);
     for (Group h : groups)
@@ -67,6 +69,7 @@ int ComputeMPSStrain::width(Group g, int dim)
   case Group::strain:
     return dim == 2 ? 3 : 6;
   case Group::plastic:
+  case Group::contact:
     return 2;
   case Group::stress:
     return dim == 2 ? 4 : 6;
@@ -155,6 +158,13 @@ void ComputeMPSStrain::compute_peratom()
       case Group::partners:
         v[c++] = pair->partners(i);
         break;
+      case Group::contact: {
+        int touching, bonded;
+        pair->contact_pairs(i, touching, bonded);
+        v[c++] = touching;
+        v[c++] = bonded;
+        break;
+      }
       }
   }
 }

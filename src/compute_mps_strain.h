@@ -30,7 +30,7 @@ class ComputeMPSStrain : public Compute {
   double memory_usage() override;
 
  private:
-  enum class Group { strain, volumetric, vonmises, plastic, stress, partners };
+  enum class Group { strain, volumetric, vonmises, plastic, stress, partners, contact };
   std::vector<Group> groups;
   class PairMPSElastoplastic *pair;
   class FixMPSPlastic *plastic;

@@ -93,7 +93,7 @@ void FixMPSHeat::init()
   if (const MPSContact *contact = pair->contact())
     for (int i = 1; i <= ntypes; i++)
       for (int j = 1; j <= ntypes; j++)
-        if (pair->body_of_type(i) != pair->body_of_type(j))
+        if (pair->bodies().may_differ(i, j))
           cutoff =
               std::max(cutoff, contact->law_of(i, j).distance + contact->law_of(i, j).bond_range);
   auto *req = neighbor->add_request(this, NeighConst::REQ_FULL);
@@ -131,7 +131,7 @@ void FixMPSHeat::measure_density()
     double sum = 0.0, second = 0.0;
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (pair->body_of_type(type[i]) != pair->body_of_type(type[j])) continue;
+      if (!pair->bodies().same(i, j)) continue;
       const double re = pair->family_radius(type[i], type[j]);
       const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
       const double r2 = dx * dx + dy * dy + dz * dz;
@@ -143,10 +143,12 @@ void FixMPSHeat::measure_density()
     const double lambda = sum > 0.0 ? second / sum : 0.0;
     if (sum > p.n0 || (sum == p.n0 && lambda > p.lambda)) p = {sum, lambda};
   }
-  // the largest n0 over ranks, then the largest lambda among the ranks that hold it
-  n0.assign(ntypes + 1, 0.0);
-  lambda.assign(ntypes + 1, 0.0);
+  // the largest n0 over ranks, then the largest lambda among the ranks that hold it; a type
+  // measured before keeps its values (one without particles then is measured when they come)
+  n0.resize(ntypes + 1, 0.0);
+  lambda.resize(ntypes + 1, 0.0);
   for (int t = 1; t <= ntypes; t++) {
+    if (n0[t] > 0.0) continue;
     MPI_Allreduce(&local[t].n0, &n0[t], 1, MPI_DOUBLE, MPI_MAX, world);
     const double mine = local[t].n0 == n0[t] ? local[t].lambda : 0.0;
     MPI_Allreduce(&mine, &lambda[t], 1, MPI_DOUBLE, MPI_MAX, world);
@@ -157,14 +159,19 @@ void FixMPSHeat::measure_density()
 void FixMPSHeat::find_partners()
 {
   const int nlocal = atom->nlocal;
+  // particles of a type that had none when n0 was measured (fix deposit, create_atoms)
+  int unmeasured = 0, any = 0;
+  for (int i = 0; i < nlocal && !unmeasured; i++) unmeasured = !(n0[atom->type[i]] > 0.0);
+  MPI_Allreduce(&unmeasured, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any) measure_density();
   mps_partners_by_id(list, atom->tag, nlocal, offset, partner);
   conductance.resize(partner.size());
   // an interface pair is seen from both ends: its heat is counted from the lower body's end
   tallied.assign(partner.size(), 0);
-  const int *type = atom->type;
+  const MPSBodies &bodies = pair->bodies();
   for (int i = 0; i < nlocal; i++)
     for (int c = offset[i]; c < offset[i + 1]; c++)
-      tallied[c] = pair->body_of_type(type[i]) < pair->body_of_type(type[partner[c]]);
+      tallied[c] = bodies.of(i) < bodies.of(partner[c]);
   built_at = neighbor->lastcall;
 }
 
@@ -178,7 +185,7 @@ double FixMPSHeat::pair_conductance(int i, int j, double r2) const
   const double *volume = pair->particle_volumes();
   const int dim = domain->dimension;
   const double r = std::sqrt(r2);
-  const bool same = pair->body_of_type(ti) == pair->body_of_type(tj);
+  const bool same = pair->bodies().same(i, j);
   const double re = same ? pair->family_radius(ti, tj)
                          : 0.5 * (pair->family_radius(ti, ti) + pair->family_radius(tj, tj));
   if (r >= re) return 0.0;
@@ -212,7 +219,7 @@ void FixMPSHeat::measure_touch()
   for (int i = 0; i < nlocal; i++)
     for (int c = offset[i]; c < offset[i + 1]; c++) {
       const int j = partner[c], ti = type[i], tj = type[j];
-      if (pair->body_of_type(ti) == pair->body_of_type(tj)) continue;
+      if (pair->bodies().same(i, j)) continue;
       const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
       const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
       if (r >= contact->law_of(ti, tj).distance || contact->bonded(plastic->trial, i, j)) continue;

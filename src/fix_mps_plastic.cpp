@@ -58,6 +58,7 @@ FixMPSPlastic::FixMPSPlastic(LAMMPS *lmp, int narg, char **arg)
   }
   if (igroup != 0) error->all(FLERR, "fix mps/plastic must be defined for group all");
   restart_peratom = 1;
+  create_attribute = 1;      // atoms created during a run (fix deposit) start elastic
   maxexchange = NVALUES + 1; // the committed state and the last increment
   scalar_flag = 1;
   extscalar = 1;

@@ -25,6 +25,7 @@ FixMPSReference::FixMPSReference(LAMMPS *lmp, int narg, char **arg)
   if (narg != 3) error->all(FLERR, "Illegal fix MPS_REFERENCE command: it is internal");
   restart_global = 1;
   restart_peratom = 1;
+  create_attribute = 1; // atoms created later wait for their family (set_arrays)
   comm_border = 3;
   comm_forward = 3;
   prd0[0] = prd0[1] = prd0[2] = 0.0;
@@ -105,7 +106,8 @@ void FixMPSReference::copy_pair_value(int from, int to)
   }
 }
 
-void FixMPSReference::build(const std::vector<int> &offset, const std::vector<tagint> &ids)
+void FixMPSReference::build(const std::vector<int> &offset, const std::vector<tagint> &ids,
+                            bool newborn)
 {
   const int nlocal = atom->nlocal;
   double **x = atom->x;
@@ -114,10 +116,14 @@ void FixMPSReference::build(const std::vector<int> &offset, const std::vector<ta
   for (int i = 0; i < nlocal; i++) nmax_family = MAX(nmax_family, offset[i + 1] - offset[i]);
   set_maxpartner(MAX(nmax_family, 1));
 
-  prd0[0] = domain->xprd;
-  prd0[1] = domain->yprd;
-  prd0[2] = domain->zprd;
+  // a newborn body is referred to the box of the first build, as its partners are near
+  if (!newborn) {
+    prd0[0] = domain->xprd;
+    prd0[1] = domain->yprd;
+    prd0[2] = domain->zprd;
+  }
   for (int i = 0; i < nlocal; i++) {
+    if (newborn && !pending(i)) continue;
     if (fref && !built)
       for (int k = 0; k < 9; k++) fref[i][k] = (k % 4 == 0) ? 1.0 : 0.0;
     x0[i][0] = x[i][0];
@@ -165,11 +171,24 @@ void FixMPSReference::grow_arrays(int nmax)
 void FixMPSReference::copy_arrays(int i, int j, int /*delflag*/)
 {
   npartner[j] = npartner[i];
-  memcpy(partner[j], partner[i], sizeof(tagint) * npartner[i]);
+  memcpy(partner[j], partner[i], sizeof(tagint) * family_size(i));
   memcpy(x0[j], x0[i], 3 * sizeof(double));
   if (npairvalues > 0)
-    memcpy(pairvalues[j], pairvalues[i], sizeof(double) * npartner[i] * npairvalues);
+    memcpy(pairvalues[j], pairvalues[i], sizeof(double) * family_size(i) * npairvalues);
   if (fref) memcpy(fref[j], fref[i], 9 * sizeof(double));
+}
+
+// An atom created during a run (fix deposit, fix pour, create_atoms between runs): its family is
+// built at the next force evaluation, from the atoms of its body then within re.
+void FixMPSReference::set_arrays(int i)
+{
+  npartner[i] = -1;
+  x0[i][0] = atom->x[i][0];
+  x0[i][1] = atom->x[i][1];
+  x0[i][2] = atom->x[i][2];
+  if (npairvalues > 0) memset(pairvalues[i], 0, sizeof(double) * maxpartner * npairvalues);
+  if (fref)
+    for (int k = 0; k < 9; k++) fref[i][k] = (k % 4 == 0) ? 1.0 : 0.0;
 }
 
 int FixMPSReference::pack_exchange(int i, double *buf)
@@ -264,14 +283,18 @@ void FixMPSReference::pre_exchange()
 
 void FixMPSReference::write_restart(FILE *fp)
 {
-  if (comm->me == 0) {
-    // list[0] is the layout version: 2 appends the grown reach
-    double list[9] = {2.0,     built ? 1.0 : 0.0,   (double)maxpartner, prd0[0], prd0[1],
-                      prd0[2], (double)npairvalues, fref ? 1.0 : 0.0,   reach};
-    int size = 9 * sizeof(double);
-    fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 9, fp);
+  if (comm->me != 0) return;
+  // list[0] is the layout version: 2 appends the grown reach, 3 the free-flight table
+  std::vector<double> list = {
+      3.0,     built ? 1.0 : 0.0,   (double)maxpartner, prd0[0], prd0[1],
+      prd0[2], (double)npairvalues, fref ? 1.0 : 0.0,   reach,   (double)flight_state.size()};
+  for (size_t k = 0; k < flight_state.size(); k++) {
+    list.push_back(flight_state[k]);
+    for (int a = 0; a < 3; a++) list.push_back(flight_velocity[3 * k + a]);
   }
+  int size = static_cast<int>(list.size() * sizeof(double));
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(list.data(), sizeof(double), list.size(), fp);
 }
 
 void FixMPSReference::restart(char *buf)
@@ -283,6 +306,14 @@ void FixMPSReference::restart(char *buf)
   set_pair_values(static_cast<int>(list[6]));
   if (list[7] > 0.5) enable_fref();
   reach = list[0] > 1.5 ? list[8] : 0.0;
+  // without the table (older layouts) every body counts as awake: computed, as then
+  const auto n = list[0] > 2.5 ? static_cast<size_t>(list[9]) : 0;
+  flight_state.assign(n, 0);
+  flight_velocity.assign(3 * n, 0.0);
+  for (size_t k = 0; k < n; k++) {
+    flight_state[k] = static_cast<unsigned char>(list[10 + 4 * k]);
+    for (int a = 0; a < 3; a++) flight_velocity[3 * k + a] = list[11 + 4 * k + a];
+  }
 }
 
 int FixMPSReference::pack_restart(int i, double *buf)
@@ -321,7 +352,7 @@ void FixMPSReference::unpack_restart(int nlocal, int nth)
 
 int FixMPSReference::size_restart(int i)
 {
-  return 5 + nextra_values() + npartner[i] * (1 + npairvalues);
+  return 5 + nextra_values() + family_size(i) * (1 + npairvalues);
 }
 
 int FixMPSReference::maxsize_restart()

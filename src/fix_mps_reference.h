@@ -31,6 +31,7 @@ class FixMPSReference : public Fix {
   double memory_usage() override;
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
   int pack_exchange(int, double *) override;
   int unpack_exchange(int, double *) override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
@@ -45,8 +46,12 @@ class FixMPSReference : public Fix {
   int maxsize_restart() override;
 
   // Set up families: the partners of owned atom i are the IDs ids[offset[i]..offset[i+1]) (in
-  // any order, repeats allowed: periodic images of one partner)
-  void build(const std::vector<int> &offset, const std::vector<tagint> &ids);
+  // any order, repeats allowed: periodic images of one partner), for every atom or (newborn)
+  // only for the atoms created since (pending)
+  void build(const std::vector<int> &offset, const std::vector<tagint> &ids, bool newborn = false);
+  // an atom created after the families were built (fix deposit, create_atoms) has none yet
+  bool pending(int i) const { return npartner[i] < 0; }
+  int family_size(int i) const { return npartner[i] > 0 ? npartner[i] : 0; }
   // Drop partner slot k of atom i (a broken bond).
   void drop_partner(int i, int k);
   // Reserve n values per partner (bond state that moves with the family), zero-initialised.
@@ -62,7 +67,7 @@ class FixMPSReference : public Fix {
 
   bool built;          // families exist (from setup or a restart file)
   int maxpartner;      // global maximum family size
-  int *npartner;       // family size per atom
+  int *npartner;       // family size per atom (-1: pending, created after the build)
   tagint **partner;    // partner IDs
   double **x0;         // reference positions (owned and ghost atoms)
   bigint nbroken;      // bonds dropped on this rank since the start
@@ -73,6 +78,10 @@ class FixMPSReference : public Fix {
   // updated reference: the distance within which every partner is an owned atom or a ghost
   // (0 until grown: the pair style's break * re)
   double reach;
+  // free flight (MPSFreeFlight), per body key: 0 unborn, 1 asleep, 2 awake; the velocity of
+  // an asleep body (3 per key). Global, the same on every rank.
+  std::vector<unsigned char> flight_state;
+  std::vector<double> flight_velocity;
 
  private:
   void set_maxpartner(int);

@@ -4,6 +4,7 @@
 
 #include "mps_contact.h"
 
+#include "mps_bodies.h"
 #include "mps_partner_order.h"
 
 #include "kernel/plastic_state.h"
@@ -134,19 +135,22 @@ void MPSContact::parse_criterion(Settings &c, int &iarg, int narg, char **arg)
   }
 }
 
-bool MPSContact::init(const int *type_body)
+bool MPSContact::init(const MPSBodies &b)
 {
+  bodies = &b;
   bool any = false;
   needs_velocity = adhesion = false;
   for (int i = 1; i <= ntypes; i++)
-    for (int j = i + 1; j <= ntypes; j++) {
-      if (type_body[i] == type_body[j]) continue;
+    for (int j = b.molecule() ? i : i + 1; j <= ntypes; j++) {
+      if (!b.may_differ(i, j)) continue;
       const auto &c = table[i][j];
       if (!c.set)
-        error->all(FLERR,
-                   "Types {} and {} belong to different bodies ({} and {}) and need "
-                   "'pair_coeff {} {} contact ...'",
-                   i, j, type_body[i], type_body[j], i, j);
+        error->all(FLERR, "Types {} and {} {} and need 'pair_coeff {} {} contact ...'", i, j,
+                   b.molecule() ? std::string("can belong to different bodies (bodies molecule: "
+                                              "each molecule is a body)")
+                                : fmt::format("belong to different bodies ({} and {})",
+                                              b.type_body_of(i), b.type_body_of(j)),
+                   i, j);
       any = true;
       if (c.zeta > 0.0 || c.friction > 0.0) needs_velocity = true;
       if (c.strength > 0.0) adhesion = true;
@@ -220,6 +224,16 @@ double MPSContact::resolve(int i, int j, const mps::Material &mi, const mps::Mat
 void MPSContact::refresh(NeighList *list)
 {
   mps_partners_by_id(list, atom->tag, atom->nlocal, offset, partner);
+  if (!bodies->molecule()) return; // by type the list holds no pair of one body
+  int m = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int begin = offset[i];
+    offset[i] = m;
+    for (int c = begin; c < offset[i + 1]; c++)
+      if (!bodies->same(i, partner[c])) partner[m++] = partner[c];
+  }
+  offset[atom->nlocal] = m;
+  partner.resize(m);
 }
 
 template <int D, bool EFLAG, bool VFLAG>
@@ -285,6 +299,24 @@ bool MPSContact::bonded(const double *const *interface_state, int i, int j) cons
   if (!interface_state) return false;
   const mps::ContactLaw &lw = law[atom->type[i]][atom->type[j]];
   return mps::bonded(lw, criterion_value(interface_state, lw, i, j));
+}
+
+void MPSContact::count_pairs(const double *const *interface_state, int i, int &touching,
+                             int &bonds) const
+{
+  touching = bonds = 0;
+  double **x = atom->x;
+  const int *type = atom->type;
+  for (int c = offset[i]; c < offset[i + 1]; c++) {
+    const int j = partner[c];
+    const mps::ContactLaw &lw = law[type[i]][type[j]];
+    const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const double reach = lw.distance + (lw.bond_force > 0.0 ? lw.bond_range : 0.0);
+    if (r2 >= reach * reach) continue;
+    if (r2 < lw.distance * lw.distance) touching++;
+    if (interface_state && mps::bonded(lw, criterion_value(interface_state, lw, i, j))) bonds++;
+  }
 }
 
 // the loops the pair style runs: one per dimension and tally combination

@@ -55,15 +55,15 @@ class MPSContact : protected Pointers {
   // pair_coeff ILO:IHI JLO:JHI contact ARGS; returns through setflag the type pairs it set
   void parse(int ilo, int ihi, int jlo, int jhi, int narg, char **arg, int **setflag);
   const Settings &settings(int i, int j) const { return table[i][j]; }
-  // Every pair of types of different bodies (type_body) needs its settings (else an error
+  // Every pair of types that can belong to different bodies needs its settings (else an error
   // naming the pair); sets needs_velocity and adhesion. Returns whether any pair is in contact.
-  bool init(const int *type_body);
+  bool init(const class MPSBodies &bodies);
   // The law of types i and j (materials mi, mj, spacings li, lj) in dimension dim; logs it and
   // returns the reach of the pair (contact distance, plus the cohesive range with adhesion).
   double resolve(int i, int j, const mps::Material &mi, const mps::Material &mj, double li,
                  double lj, int dim);
-  // contact partners of the owned atoms from a full list that holds only pairs of different
-  // bodies, sorted by atom ID
+  // contact partners of the owned atoms from a full list (its pairs of one body are dropped),
+  // sorted by atom ID
   void refresh(class NeighList *list);
   // Forces on the owned atoms. interface_state (owned and ghost, or null without adhesion): the
   // plastic state rows (mps::plastic) the bonding criteria read. Returns the lowest atom ID of a
@@ -74,7 +74,14 @@ class MPSContact : protected Pointers {
   static constexpr int criterion_first = 6, criterion_count = 4;
   // whether the pair of local atoms i and j (different bodies) is bonded, from their state rows
   bool bonded(const double *const *interface_state, int i, int j) const;
+  // owned atom i's partners of other bodies within the contact distance, and its bonded pairs,
+  // at the positions and states of the last force evaluation
+  void count_pairs(const double *const *interface_state, int i, int &touching, int &bonds) const;
   const mps::ContactLaw &law_of(int itype, int jtype) const { return law[itype][jtype]; }
+  // the contact partners of the last refresh: owned atom i's are partner_list()[offset[i] ..
+  // offset[i + 1]) (local indices)
+  const std::vector<int> &partner_offsets() const { return offset; }
+  const std::vector<int> &partner_list() const { return partner; }
 
   bool needs_velocity = false; // damping or friction: ghost velocities
   bool adhesion = false;       // some pair bonds
@@ -83,6 +90,7 @@ class MPSContact : protected Pointers {
   int ntypes = 0;
   Settings **table = nullptr;
   mps::ContactLaw **law = nullptr;
+  const class MPSBodies *bodies = nullptr;
   std::vector<int> offset, partner; // partners of owned atom i: offset[i] .. [i+1]
   void parse_criterion(Settings &c, int &iarg, int narg, char **arg);
   // the larger of the two particles' values in the criterion's column of the plastic state

@@ -6,6 +6,7 @@
 
 #include "fix_mps_plastic.h"
 #include "fix_mps_reference.h"
+#include "mps_bodies.h"
 #include "mps_collective.h"
 #include "mps_formulation.h"
 
@@ -81,47 +82,60 @@ template <bool PERIODIC> mps::Positions<PERIODIC> MPSFamilies::positions() const
 template mps::Positions<true> MPSFamilies::positions<true>() const;
 template mps::Positions<false> MPSFamilies::positions<false>() const;
 
-void MPSFamilies::build()
+void MPSFamilies::build(bool newborn)
 {
+  const int nlocal = atom->nlocal;
+  if (cfg.bodies->molecule()) check_ghost_molecules();
+  // a newborn family takes only partners born with it: flag them on the ghosts too
+  born_flags.assign(nlocal, 1);
+  if (newborn) {
+    for (int i = 0; i < nlocal; i++) {
+      born_flags[i] = ref->pending(i);
+      detach[i] = born_flags[i] ? 1.0 : 0.0;
+    }
+    courier->forward(detach_channel());
+  }
   neighbor->build_one(list_family);
   const int *type = atom->type;
   double **x = atom->x;
   const tagint *tag = atom->tag;
-  std::vector<int> offsets(atom->nlocal + 1, 0);
+  std::vector<int> offsets(nlocal + 1, 0);
   std::vector<tagint> ids;
   for (int ii = 0; ii < list_family->inum; ii++) {
     const int i = list_family->ilist[ii];
-    for (int jj = 0; jj < list_family->numneigh[i]; jj++) {
-      const int j = list_family->firstneigh[i][jj] & NEIGHMASK;
-      if (joins(i, j)) ids.push_back(tag[j]);
-    }
+    if (born_flags[i])
+      for (int jj = 0; jj < list_family->numneigh[i]; jj++) {
+        const int j = list_family->firstneigh[i][jj] & NEIGHMASK;
+        if (joins(i, j) && (!newborn || detach[j] > 0.5)) ids.push_back(tag[j]);
+      }
     offsets[i + 1] = static_cast<int>(ids.size());
   }
-  ref->build(offsets, ids);
+  ref->build(offsets, ids, newborn);
   tagint bad = 0;
-  for (int i = 0; i < atom->nlocal; i++)
-    if (ref->npartner[i] == 0 && (bad == 0 || atom->tag[i] < bad)) bad = atom->tag[i];
+  for (int i = 0; i < nlocal; i++)
+    if (born_flags[i] && ref->npartner[i] == 0 && (bad == 0 || atom->tag[i] < bad))
+      bad = atom->tag[i];
   std::string message;
   if (bad > 0) {
-    const int t = type[atom->map(bad)];
+    const int b = atom->map(bad), t = type[b];
     message = fmt::format("Atom {} has no family: no particle of its body lies within re = {:.6g} "
-                          "(re from the spacing l0 = (m/rho)^(1/d) = {:.6g} of type {}: check "
-                          "the mass)",
-                          bad, cfg.re_pair[t][t], cfg.type_spacing[t], t);
+                          "(body {}; re from the spacing l0 = (m/rho)^(1/d) = {:.6g} of type {}: "
+                          "check the mass; a body of one particle cannot carry stress)",
+                          bad, cfg.re_pair[t][t], cfg.bodies->of(b), cfg.type_spacing[t], t);
   }
   mps_collective_error(lmp, bad, message);
 
   // A partner closer than half the spacing is an overlap (two particles on one site) or a mass
   // that does not match the lattice, which sets l0, re and the volumes: both are input errors.
   bad = 0;
-  for (int i = 0; i < atom->nlocal; i++)
-    for (int k = 0; k < ref->npartner[i]; k++) {
+  for (int i = 0; i < nlocal; i++)
+    for (int k = 0; born_flags[i] && k < ref->npartner[i]; k++) {
       const int j = domain->closest_image(i, atom->map(ref->partner[i][k]));
       const double r = std::sqrt(MathExtra::distsq3(x[i], x[j]));
       const double l0 = MIN(cfg.type_spacing[type[i]], cfg.type_spacing[type[j]]);
       if (r >= 0.5 * l0 || (bad > 0 && atom->tag[i] >= bad)) continue;
       bad = atom->tag[i];
-      const int body = cfg.type_body[type[i]];
+      const tagint body = cfg.bodies->of(i);
       message = r == 0.0
                     ? fmt::format("Atoms {} and {} of body {} coincide (both at {:.6g} "
                                   "{:.6g} {:.6g}): remove one of them",
@@ -135,6 +149,37 @@ void MPSFamilies::build()
   mps_collective_error(lmp, bad, message);
   fresh = true;
   stamp = -1;
+}
+
+// By molecule, a family is chosen among owned and ghost atoms by their molecule IDs: the ghosts
+// must carry their owners' (fix property/atom mol without 'ghost yes' leaves them unset, and
+// the families would silently stop at every periodic boundary and subdomain face).
+void MPSFamilies::check_ghost_molecules()
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const tagint *molecule = atom->molecule;
+  for (int i = 0; i < nlocal; i++) detach[i] = static_cast<double>(molecule[i]);
+  courier->forward(detach_channel());
+  tagint bad = 0;
+  std::string message;
+  for (int g = nlocal; g < nall; g++) {
+    if (detach[g] == static_cast<double>(molecule[g])) continue;
+    if (bad > 0 && atom->tag[g] >= bad) continue;
+    bad = atom->tag[g];
+    message = fmt::format("The ghost image of atom {} carries molecule ID {}, its owner {}: with "
+                          "pair_style mps/elastoplastic bodies molecule the ghost atoms need "
+                          "their molecule IDs (fix property/atom mol ghost yes)",
+                          bad, molecule[g], static_cast<tagint>(detach[g]));
+  }
+  mps_collective_error(lmp, bad, message);
+}
+
+bool MPSFamilies::newborn_pending() const
+{
+  int mine = 0, all = 0;
+  for (int i = 0; i < atom->nlocal && !mine; i++) mine = ref->pending(i);
+  MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MAX, world);
+  return all > 0;
 }
 
 bool MPSFamilies::stale() const
@@ -262,6 +307,7 @@ void MPSFamilies::map()
   const double reach_now = reach();
   int m = 0;
   overstretched = 0;
+  tagint crossing = 0, crossing_partner = 0; // a family that crosses bodies
   for (int i = 0; i < nlocal; i++) {
     offset[i] = m;
     for (int k = 0; k < npartner[i]; k++) {
@@ -269,6 +315,8 @@ void MPSFamilies::map()
       bool keep = j >= 0;
       if (keep) {
         j = domain->closest_image(i, j);
+        if (!cfg.bodies->same(i, j) && (crossing == 0 || atom->tag[i] < crossing))
+          crossing = atom->tag[i], crossing_partner = atom->tag[j];
         const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
         const double rb =
             cfg.update > 0.0 ? reach_now : cfg.break_factor * cfg.re_pair[type[i]][type[j]];
@@ -285,6 +333,14 @@ void MPSFamilies::map()
     }
   }
   offset[nlocal] = m;
+  mps_collective_error(
+      lmp, crossing,
+      crossing == 0
+          ? std::string()
+          : fmt::format("Atom {}'s family partner {} now belongs to another body: molecule IDs "
+                        "changed after the families were built, or the ghost atoms carry none "
+                        "(with bodies molecule and fix property/atom, use 'ghost yes')",
+                        crossing, crossing_partner));
 }
 
 // Weights (and bond lengths) of the mapped families, then the formulation's per-particle
@@ -328,7 +384,8 @@ int MPSFamilies::geometry(MPSFormulation &formulation)
   int count = 0;
   for (int i = 0; i < nlocal; i++) {
     const bool bonded = !empty(i);
-    if (!ok[i] && bonded && fresh && (bad == 0 || tag[i] < bad)) {
+    const bool just_built = fresh && i < static_cast<int>(born_flags.size()) && born_flags[i];
+    if (!ok[i] && bonded && just_built && (bad == 0 || tag[i] < bad)) {
       bad = tag[i];
       message = fmt::format("Atom {} has a degenerate family ({} partners do not span {} "
                             "dimensions): the tensor formulation needs a non-degenerate "
@@ -424,7 +481,7 @@ void MPSFamilies::material_families(std::vector<int> &offsets, std::vector<tagin
   std::vector<std::pair<int, tagint>> bonds;
   mps::search_within(nall, atom->x, rho.data(), cfg.re_max, [&](int a, int b, const double *dx) {
     if ((a >= nlocal && b >= nlocal) || tag[a] == tag[b] || detach[b] > 0.5) return;
-    if (cfg.type_body[type[a]] != cfg.type_body[type[b]]) return;
+    if (!cfg.bodies->same(a, b)) return;
     if (pulled_back(a, dx) >= cfg.re_pair[type[a]][type[b]]) return;
     if (a < nlocal) bonds.emplace_back(a, tag[b]);
     if (b < nlocal) bonds.emplace_back(b, tag[a]);
@@ -511,7 +568,7 @@ double MPSFamilies::initial_distance(int i, int j, const double *dx) const
 bool MPSFamilies::joins(int i, int j) const
 {
   const int *type = atom->type;
-  if (cfg.type_body[type[i]] != cfg.type_body[type[j]]) return false;
+  if (!cfg.bodies->same(i, j)) return false;
   double **x = atom->x;
   const double dx[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
   const double re = cfg.re_pair[type[i]][type[j]];

@@ -20,6 +20,7 @@ namespace LAMMPS_NS {
 
 class FixMPSPlastic;
 class FixMPSReference;
+class MPSBodies;
 class MPSFormulation;
 
 // The families of pair_style mps/elastoplastic in local indices, a part of the pair style.
@@ -35,7 +36,7 @@ class MPSFamilies : protected Pointers {
     mps::WeightKind weight;
     double break_factor;
     double **re_pair;           // family radius per type pair
-    const int *type_body;       // body per type
+    const MPSBodies *bodies;    // which body each particle belongs to
     const double *type_spacing; // l0 per type
     const int *type_material;   // material per type
     const std::vector<mps::Material> *materials;
@@ -53,8 +54,13 @@ class MPSFamilies : protected Pointers {
   void start_run();
   void grow(int nmax); // per-atom arrays, owned and ghost
 
-  // families from the particles as they are now (every partner of the same body within re)
-  void build();
+  // families from the particles as they are now (every partner of the same body within re):
+  // of every atom, or (newborn) of the atoms created since the last build (pending), among
+  // themselves; born() flags the owned atoms that got one (collective)
+  void build(bool newborn = false);
+  // whether some atom awaits its family (fix deposit, create_atoms; collective)
+  bool newborn_pending() const;
+  const std::vector<char> &born() const { return born_flags; }
   // whether the local indices must be mapped again (a neighbour-list rebuild, new atoms)
   bool stale() const;
   // with a failure strain: a bonded particle reached it (collective)
@@ -86,8 +92,10 @@ class MPSFamilies : protected Pointers {
 
   double *volume = nullptr;        // m / rho, owned and ghost
   unsigned char *frozen = nullptr; // 0 moving, 1 fixed, 2 fixed with a fixed family
-  bool coefficients_kept = false;  // the frozen particles' coefficients match the local order
-  bool fresh = false;              // built in this run's setup: a degenerate family stops the run
+  // per owned atom, 1: its body is in free flight, not computed (MPSFreeFlight; null: none)
+  const unsigned char *idle = nullptr;
+  bool coefficients_kept = false; // the frozen particles' coefficients match the local order
+  bool fresh = false;             // built in this run's setup: a degenerate family stops the run
   // updated reference: a bond is stretched beyond the reach, so the reference must move at this
   // force evaluation (collective)
   bool update_requested = false;
@@ -109,10 +117,12 @@ class MPSFamilies : protected Pointers {
   bigint overstretched = 0; // bonds beyond the reach at the last map (updated reference)
   bigint detached_in_run = 0, detach_warning_at = 1;
   std::vector<char> had_bonds;
+  std::vector<char> born_flags;          // owned atoms given a family by the last build
   std::vector<mps::Mat<3>> fref_inverse; // scratch of a refresh, owned and ghost atoms
   std::vector<char> fref_invertible;
 
   void map();
+  void check_ghost_molecules();
   void material_families(std::vector<int> &offsets, std::vector<tagint> &ids);
   void grow_reach_with_stretch();
   double pulled_back(int k, const double *dx) const;

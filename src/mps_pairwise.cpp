@@ -119,8 +119,12 @@ MPSPassReport MPSPairwise::particle_pass(const MPSTally &tally, bool reuse_froze
   mps::StableStep<D> limit;
   for (int i = 0; i < nlocal; i++) {
     if (reuse && fam.frozen[i] == 2) continue;
-    if (fam.empty(i)) {
+    if (fam.empty(i) || (fam.idle && fam.idle[i])) {
       detached_state(i);
+      // a body in free flight is stress free, but its speed still bounds the step
+      if (!fam.empty(i) && limit_due)
+        limit.offer_stretch(estimator.scale(type[i]), estimator.signal_speed(v[i], type[i]), 1.0,
+                            tag[i]);
       continue;
     }
     theta[i] = mps::pairwise_dilatation<D>(view, pos, i, n0[i]);
@@ -227,19 +231,20 @@ void MPSPairwise::forces(const MPSTally &tally, bool vflag, bool skip_fixed)
       vflag, periodic, model.plastic != nullptr);
 }
 
-// Pass 2: central pair forces on the owned particles (not on those of the fixed group)
+// Pass 2: central pair forces on the owned particles (not on those of the fixed group, nor in
+// free flight)
 template <int D, bool VFLAG, bool PERIODIC, bool PLASTIC>
 void MPSPairwise::force_pass(const MPSTally &tally, bool skip_fixed)
 {
   const auto &fam = *model.families;
-  const unsigned char *frozen = fam.frozen;
+  const unsigned char *frozen = fam.frozen, *idle = fam.idle;
   double **bonds = PLASTIC ? model.ref->pairvalues : nullptr;
   mps::pairwise_forces<D, VFLAG>(
       atom->nlocal, fam.view(), fam.positions<PERIODIC>(), theta, coef,
       [&](int i, int k) {
         return PLASTIC ? mps::bond::slot(bonds[i], k)[mps::bond::trial_extension] : 0.0;
       },
-      atom->f, [&](int i) { return skip_fixed && frozen[i]; },
+      atom->f, [&](int i) { return (skip_fixed && frozen[i]) || (idle && idle[i]); },
       [&](int i, const double *dx, const double *fij) { tally.pair_virial<D>(i, dx, fij); });
 }
 

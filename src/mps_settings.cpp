@@ -74,6 +74,24 @@ MPSSettings MPSSettings::parse(LAMMPS *lmp, int narg, char **arg)
       s.update = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (s.update < 0.0)
         error->all(FLERR, "pair_style mps/elastoplastic update must be >= 0 (0: never)");
+    } else if (key == "bodies") {
+      const std::string b = arg[iarg + 1];
+      if (b == "type")
+        s.bodies = Bodies::type;
+      else if (b == "molecule")
+        s.bodies = Bodies::molecule;
+      else
+        error->all(FLERR, "Unknown pair_style mps/elastoplastic bodies '{}': use type or molecule",
+                   b);
+    } else if (key == "free_flight") {
+      const std::string b = arg[iarg + 1];
+      if (b == "skip")
+        s.skip_free_flight = true;
+      else if (b == "compute")
+        s.skip_free_flight = false;
+      else
+        error->all(FLERR,
+                   "Unknown pair_style mps/elastoplastic free_flight '{}': use skip or compute", b);
     } else {
       error->all(FLERR, "Unknown pair_style mps/elastoplastic keyword '{}'", key);
     }

@@ -31,6 +31,11 @@ struct MPSSettings {
   // families are rebuilt on the current configuration when some |F - I| exceeds this (0: never)
   double update = 0.0;
   std::string fixed_group; // particles the deck holds fixed (keyword fixed)
+  // bodies: by type (pair_coeff I I file material body N) or one per molecule ID
+  enum class Bodies { type, molecule } bodies = Bodies::type;
+  // a body in free flight (never touched, moving rigidly, far from every other body) carries
+  // no stress: its internal forces are not computed until another body comes within reach
+  bool skip_free_flight = true;
 
   // The settings of a pair_style command, from the defaults (a re-issued pair_style does not
   // inherit the previous one's keywords); errors name the keyword.

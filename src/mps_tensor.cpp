@@ -162,8 +162,12 @@ MPSPassReport MPSTensor::particle_pass(const MPSTally &tally, bool reuse_frozen)
   mps::StableStep<D> limit;
   for (int i = 0; i < nlocal; i++) {
     if (reuse && fam.frozen[i] == 2) continue;
-    if (fam.empty(i)) {
+    if (fam.empty(i) || (fam.idle && fam.idle[i])) {
       detached_state(i);
+      // a body in free flight is stress free, but its speed still bounds the step
+      if (!fam.empty(i) && limit_due)
+        limit.offer_stretch(estimator.scale(type[i]), estimator.signal_speed(v[i], type[i]), 1.0,
+                            tag[i]);
       continue;
     }
     const int itype = type[i];
@@ -276,15 +280,15 @@ void MPSTensor::forces(const MPSTally &tally, bool vflag, bool skip_fixed)
       vflag, periodic);
 }
 
-// Pass 2: forces on the owned particles (not on those of the fixed group)
+// Pass 2: forces on the owned particles (not on those of the fixed group, nor in free flight)
 template <int D, bool VFLAG, bool PERIODIC>
 void MPSTensor::force_pass(const MPSTally &tally, bool skip_fixed)
 {
   const auto &fam = *model.families;
-  const unsigned char *frozen = fam.frozen;
+  const unsigned char *frozen = fam.frozen, *idle = fam.idle;
   mps::tensor_forces<D, VFLAG>(
       atom->nlocal, fam.view(), fam.positions<PERIODIC>(), coef, atom->f,
-      [&](int i) { return skip_fixed && frozen[i]; },
+      [&](int i) { return (skip_fixed && frozen[i]) || (idle && idle[i]); },
       [&](int i, const double *dx, const double *fij) { tally.pair_virial<D>(i, dx, fij); });
 }
 

@@ -10,6 +10,7 @@
 #include "mps_contact.h"
 #include "mps_families.h"
 #include "mps_formulation.h"
+#include "mps_free_flight.h"
 #include "mps_materials.h"
 
 #include "kernel/stable_step.h"
@@ -20,6 +21,7 @@
 #include "error.h"
 #include "force.h"
 #include "group.h"
+#include "math_extra.h"
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
@@ -37,15 +39,16 @@ static constexpr char FIX_ID[] = "MPS_REFERENCE";
 
 PairMPSElastoplastic::PairMPSElastoplastic(LAMMPS *lmp)
     : Pair(lmp), materials(new MPSMaterials(lmp)), contact_model(new MPSContact(lmp)),
-      families(new MPSFamilies(lmp, this)), estimator(lmp)
+      families(new MPSFamilies(lmp, this)), flight(new MPSFreeFlight(lmp)), estimator(lmp)
 {
   single_enable = 0;
   restartinfo = 0;
   // compute pair mps/elastoplastic: [1] touching contact pairs, [2] bonded contact pairs,
-  // [3] detached particles (no bond left: fragments or failed particles), [4] reference updates
-  nextra = 4;
+  // [3] detached particles (no bond left: fragments or failed particles), [4] reference updates,
+  // [5] bodies in free flight (not computed: free_flight skip)
+  nextra = 5;
   pvector = new double[nextra];
-  pvector[0] = pvector[1] = pvector[2] = pvector[3] = 0.0;
+  for (int k = 0; k < nextra; k++) pvector[k] = 0.0;
   one_coeff = 0;
   manybody_flag = 1;
   centroidstressflag = CENTROID_NOTAVAIL;
@@ -119,6 +122,11 @@ void PairMPSElastoplastic::coeff(int narg, char **arg)
     error->all(FLERR, "pair_coeff I I file material [body N]: expected 4 or 6 arguments, got {}",
                narg);
   int body = 1;
+  if (narg == 6 && set.bodies == MPSSettings::Bodies::molecule)
+    error->all(FLERR,
+               "pair_coeff {} {} ... body {}: with pair_style mps/elastoplastic bodies "
+               "molecule each molecule ID is a body (drop 'body N')",
+               arg[0], arg[1], arg[5]);
   if (narg == 6) {
     if (strcmp(arg[4], "body") != 0)
       error->all(FLERR, "Unknown pair_coeff keyword '{}': expected 'body'", arg[4]);
@@ -153,6 +161,12 @@ void PairMPSElastoplastic::init_style()
                mps::kinematics_name(set.kin), dim,
                dim == 2 ? "plane_strain or plane_stress" : "3d");
 
+  if (set.bodies == MPSSettings::Bodies::molecule && !atom->molecule_flag)
+    error->all(FLERR, "pair_style mps/elastoplastic bodies molecule needs molecule IDs: an atom "
+                      "style that has them, or 'fix property/atom mol ghost yes' before the atoms "
+                      "are created");
+  body_map =
+      std::make_unique<MPSBodies>(atom, type_body, set.bodies == MPSSettings::Bodies::molecule);
   const int ntypes = atom->ntypes;
   for (int t = 1; t <= ntypes; t++)
     if (type_material[t] < 0)
@@ -166,12 +180,14 @@ void PairMPSElastoplastic::init_style()
   materials->resolve(set.kin, dim, plastic);
   const auto &mat = materials->materials;
 
-  // particle spacing per type from the particle volume m / rho
+  // particle spacing per type from the particle volume m / rho: the per-type mass, or the
+  // largest per-atom mass (a type without particles then has no spacing until it has some)
   std::vector<double> vmax(ntypes + 1, 0.0), all(ntypes + 1, 0.0);
-  for (int i = 0; i < atom->nlocal; i++) {
+  if (!atom->rmass)
+    for (int t = 1; t <= ntypes; t++) vmax[t] = atom->mass[t] / mat[type_material[t]].density;
+  for (int i = 0; i < atom->nlocal && atom->rmass; i++) {
     const int t = atom->type[i];
-    const double m = atom->rmass ? atom->rmass[i] : atom->mass[t];
-    vmax[t] = MAX(vmax[t], m / mat[type_material[t]].density);
+    vmax[t] = MAX(vmax[t], atom->rmass[i] / mat[type_material[t]].density);
   }
   MPI_Allreduce(vmax.data(), all.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
   double remax = 0.0;
@@ -181,7 +197,7 @@ void PairMPSElastoplastic::init_style()
     for (int j = 1; j <= ntypes; j++) {
       const double l0 = MAX(type_spacing[i], type_spacing[j]);
       re_pair[i][j] = set.re_factor > 0.0 ? set.re_factor * l0 : set.re_length;
-      if (type_body[i] == type_body[j]) remax = MAX(remax, re_pair[i][j]);
+      if (body_map->may_share(i, j)) remax = MAX(remax, re_pair[i][j]);
     }
   if (remax <= 0.0) error->all(FLERR, "Pair style mps/elastoplastic: no particle of any type");
 
@@ -205,7 +221,7 @@ void PairMPSElastoplastic::init_style()
     atom->userbinsize = sort_binsize;
   }
 
-  have_contact = contact_model->init(type_body);
+  have_contact = contact_model->init(*body_map);
   if (contact_model->needs_velocity && !comm->ghost_velocity)
     error->all(FLERR, "pair mps/elastoplastic contact damping or friction needs ghost velocities: "
                       "use 'comm_modify vel yes'");
@@ -263,10 +279,11 @@ void PairMPSElastoplastic::init_style()
           MAX(law.elastic.c_p, std::sqrt(law.elastic.mu * (dim + 2) / law.data.density));
   }
   estimator.init(wave_speed, type_spacing);
+  flight->init(set.skip_free_flight, body_map.get(), fixref, type_spacing);
   warned_reach = false;
 
-  families->init({set.weight, set.break_factor, re_pair, type_body, type_spacing, type_material,
-                  &mat, fixed_groupbit, !set.tensor(), remax, set.update},
+  families->init({set.weight, set.break_factor, re_pair, body_map.get(), type_spacing,
+                  type_material, &mat, fixed_groupbit, !set.tensor(), remax, set.update},
                  fixref, plastic);
   const MPSModel model{set,    &materials->laws, type_material, families.get(), &estimator,
                        fixref, plastic,          this,          keep_fields};
@@ -344,11 +361,14 @@ void PairMPSElastoplastic::print_laws()
     for (int t = 1; t <= atom->ntypes; t++) {
       const int m = type_material[t];
       const auto &law = materials->laws[m];
-      s += fmt::format("  type {} body {} material {}: l0 {:.6g} re {:.6g} lambda {:.6g} mu "
+      s += fmt::format("  type {} {} material {}: l0 {:.6g} re {:.6g} lambda {:.6g} mu "
                        "{:.6g} c_P {:.6g} c_S {:.6g} c_bar {:.6g} stable dt estimate {:.6g}\n",
-                       t, type_body[t], law.data.name, type_spacing[t], re_pair[t][t],
-                       law.elastic.lambda, law.elastic.mu, law.elastic.c_p, law.elastic.c_s,
-                       law.elastic.c_bar, estimator.lattice_step(t));
+                       t,
+                       body_map->molecule() ? std::string("(bodies by molecule)")
+                                            : fmt::format("body {}", type_body[t]),
+                       law.data.name, type_spacing[t], re_pair[t][t], law.elastic.lambda,
+                       law.elastic.mu, law.elastic.c_p, law.elastic.c_s, law.elastic.c_bar,
+                       estimator.lattice_step(t));
       s += materials->describe_flow(m);
     }
     s += estimate;
@@ -364,7 +384,7 @@ void PairMPSElastoplastic::print_laws()
 double PairMPSElastoplastic::init_one(int i, int j)
 {
   // Same-body pairs interact through families, not the perpetual neighbour list.
-  if (type_body[i] == type_body[j]) return 0.0;
+  if (!body_map->may_differ(i, j)) return 0.0;
   const auto &mat = materials->materials;
   // the instability criterion reads the Johnson-Cook adiabatic tangent: it needs that law
   const auto &cs = contact_model->settings(i, j);
@@ -402,17 +422,22 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   families->grow(atom->nmax);
   form->grow(atom->nmax);
-  if (!fixref->built) families->build();
-  if (families->stale()) {
+  const bool newborn = fixref->built && families->stale() && families->newborn_pending();
+  if (!fixref->built || newborn) build_families();
+  const bool rebuilt = families->stale();
+  if (rebuilt) {
     families->refresh(*form);
     if (have_contact) contact_model->refresh(list);
+    if (newborn && have_contact) check_newborn_overlap();
   } else if (families->failure_pending()) {
     families->refresh(*form);
   }
+  flight->check(rebuilt && have_contact ? &contact_model->partner_offsets() : nullptr);
 
   if (!estimator.measured()) {
     ev_init(0, 0);
     families->coefficients_kept = false;
+    families->idle = nullptr; // the limit is measured on every particle
     const int *mask = atom->mask;
     estimator.measure([&]() { internal_forces(0, 0); },
                       [&](int i) {
@@ -422,6 +447,7 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
     families->coefficients_kept = false;
     ev_init(eflag, vflag);
   }
+  families->idle = flight->idle();
 
   estimator.begin_evaluation();
   internal_forces(eflag, vflag);
@@ -431,9 +457,52 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
   pvector[0] = pvector[1] = 0.0;
   pvector[2] = 0.0;
   pvector[3] = comm->me == 0 ? static_cast<double>(nupdates) : 0.0; // summed over ranks
+  pvector[4] = comm->me == 0 ? static_cast<double>(flight->sleeping_bodies()) : 0.0;
   for (int i = 0; i < atom->nlocal; i++)
     if (families->empty(i)) pvector[2] += 1.0;
   if (have_contact) contact_forces(eflag_either != 0, vflag_either != 0);
+}
+
+// Families of every atom at the first setup, later of the atoms created since (fix deposit,
+// create_atoms between runs): a new body gets its family and reference configuration when it
+// appears, and falls asleep if it flies rigidly (free_flight skip).
+void PairMPSElastoplastic::build_families()
+{
+  const bool newborn = fixref->built;
+  families->build(newborn);
+  flight->born(families->born());
+}
+
+// A body just created must not overlap another: a particle within the contact distance of
+// another body's would be pushed off by the contact stiffness at once, far from any physical
+// state (fix deposit's near, or the insertion region, leaves too little room).
+void PairMPSElastoplastic::check_newborn_overlap()
+{
+  const auto &born = families->born();
+  const auto &offset = contact_model->partner_offsets();
+  const auto &partner = contact_model->partner_list();
+  double **x = atom->x;
+  const int *type = atom->type;
+  const tagint *tag = atom->tag;
+  tagint bad = 0;
+  std::string message;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!born[i]) continue;
+    for (int c = offset[i]; c < offset[i + 1]; c++) {
+      const int j = partner[c];
+      const double d = contact_model->law_of(type[i], type[j]).distance;
+      const double r = std::sqrt(MathExtra::distsq3(x[i], x[j]));
+      if (r >= d || (bad > 0 && tag[i] >= bad)) continue;
+      bad = tag[i];
+      message =
+          fmt::format("Step {}: atom {} of body {}, just created (fix deposit, create_atoms), "
+                      "lies {:.6g} from atom {} of body {}, within the contact distance "
+                      "{:.6g}: the new body overlaps another (leave more room: fix deposit "
+                      "near, or the insertion region)",
+                      update->ntimestep, tag[i], body_map->of(i), r, tag[j], body_map->of(j), d);
+    }
+  }
+  mps_collective_error(lmp, bad, message);
 }
 
 // The internal (family) forces on the owned atoms, added to f. When some F strays too far from
@@ -560,7 +629,15 @@ void PairMPSElastoplastic::contact_forces(bool ev, bool vir)
 
 int PairMPSElastoplastic::partners(int i) const
 {
-  return fixref && fixref->built ? fixref->npartner[i] : 0;
+  return fixref && fixref->built ? fixref->family_size(i) : 0;
+}
+
+void PairMPSElastoplastic::contact_pairs(int i, int &touching, int &bonded) const
+{
+  touching = bonded = 0;
+  if (have_contact)
+    contact_model->count_pairs(contact_model->adhesion ? plastic->trial : nullptr, i, touching,
+                               bonded);
 }
 
 const double *PairMPSElastoplastic::particle_volumes() const

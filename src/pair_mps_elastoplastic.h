@@ -13,6 +13,7 @@ PairStyle(mps/elastoplastic,PairMPSElastoplastic);
 
 #include "pair.h"
 
+#include "mps_bodies.h"
 #include "mps_channel.h"
 #include "mps_settings.h"
 #include "mps_step_estimator.h"
@@ -32,6 +33,7 @@ class FixMPSPlastic;
 class MPSContact;
 class MPSFamilies;
 class MPSFormulation;
+class MPSFreeFlight;
 class MPSMaterials;
 
 // Internal forces of MPS elastic(-plastic) solids, and contact between bodies. Every particle
@@ -71,6 +73,8 @@ class PairMPSElastoplastic : public Pair, public MPSForwarder {
   void deformation_gradient(int i, double *F) const;
   void cauchy_stress(int i, double *sigma) const;
   int partners(int i) const; // size of owned atom i's family (0: detached, a free particle)
+  // owned atom i's touching and bonded contact pairs at the last force evaluation
+  void contact_pairs(int i, int &touching, int &bonded) const;
   int material_of_type(int t) const { return type_material[t]; }
   const mps::Material &material(int m) const;
   // Stable time step at the positions and velocities of the last force evaluation on a step
@@ -78,8 +82,8 @@ class PairMPSElastoplastic : public Pair, public MPSForwarder {
   // a setup: the smallest over particles of step_factor l0 / (c + |v|) times (tensor) the
   // particle's smallest principal stretch, with that particle's ID and stretch. Collective.
   StepLimit stable_step() const { return estimator.stable_step(); }
-  // Read by fix mps/heat.
-  int body_of_type(int t) const { return type_body[t]; }
+  // Read by fix mps/heat and compute mps/strain.
+  const MPSBodies &bodies() const { return *body_map; }
   double spacing_of_type(int t) const { return type_spacing[t]; }
   double family_radius(int ti, int tj) const { return re_pair[ti][tj]; }
   mps::WeightKind weight_kind() const { return set.weight; }
@@ -92,6 +96,8 @@ class PairMPSElastoplastic : public Pair, public MPSForwarder {
   std::unique_ptr<MPSContact> contact_model; // contact between bodies
   std::unique_ptr<MPSFamilies> families;
   std::unique_ptr<MPSFormulation> form;
+  std::unique_ptr<MPSBodies> body_map; // from the settings and type_body, at init_style
+  std::unique_ptr<MPSFreeFlight> flight;
   MPSStepEstimator estimator;
   bool have_contact = false;
   bigint nupdates = 0; // reference updates since the pair style was defined
@@ -117,6 +123,8 @@ class PairMPSElastoplastic : public Pair, public MPSForwarder {
   void warn_reach(const double *const *defgrad);
   bool warned_reach = false; // warn_reach() spoke in this run
   void contact_forces(bool eflag, bool vflag);
+  void build_families();
+  void check_newborn_overlap();
 };
 
 } // namespace LAMMPS_NS

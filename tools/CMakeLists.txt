@@ -1,5 +1,7 @@
 # The project's test tools; plain C++17, no LAMMPS dependency. Tests and deck checks call them
-# as $<TARGET_FILE:mps_dump_compare> and $<TARGET_FILE:mps_period>.
+# as $<TARGET_FILE:mps_dump_compare> and $<TARGET_FILE:mps_period>; mps_coating reads a coating
+# dump's deposition efficiency, thickness, roughness, porosity and flattening (plot its --series
+# with tools/coating_plot.gp).
 
 add_executable(mps_dump_compare dump_compare.cpp)
 target_link_libraries(mps_dump_compare PRIVATE mps_warnings)
@@ -25,3 +27,6 @@ endif()
 
 add_executable(mps_period period.cpp)
 target_link_libraries(mps_period PRIVATE mps_warnings ${_mps_fftw3})
+
+add_executable(mps_coating coating.cpp)
+target_link_libraries(mps_coating PRIVATE mps_warnings)

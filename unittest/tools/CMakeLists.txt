@@ -124,3 +124,113 @@ add_test(NAME tools.mpirun_stress
                  ${CMAKE_CURRENT_SOURCE_DIR}/decks/in.lj_tiny 3 24)
 set_tests_properties(tools.mpirun_stress PROPERTIES LABELS "tools;mpi" TIMEOUT 300 RUN_SERIAL ON
                      PASS_REGULAR_EXPRESSION "mpirun_stress: 72 launches in 3 rounds, 0 failed, 0 rounds left")
+
+# mps_coating on synthetic dumps whose answers hold by construction: spacing 1, a simple-cubic
+# substrate (mol 0) 8x8x3 under ZS = 3 in a periodic 8 x 8 box, coating bodies in layers above.
+set(coating_args --spacing 1 --top 3 --bonded c_st[2])
+function(coating_test name status)
+  tool_test(coating.${name} mps_coating ${status} ${ARGN})
+endfunction()
+
+# One body, a full 8x8x2 layer: flattening (0.5 (7 + 7) + 1) / (6 128 / pi)^(1/3) = 1.2794.
+set(coating_slab_expect
+    "box 8 x 8 \\(periodic x y\\)" "bodies present 1, deposited 1, arrived 1"
+    "deposition efficiency 1\\.0000" "^thickness 2 m .* 8 x 8 columns of 1 x 1 m"
+    "roughness Ra 0 m Rq 0 m" "porosity 0\\.0000 .* 0 of 1024 voxels under the surface empty"
+    "flattening mean 1\\.2794 min 1\\.2794 max 1\\.2794 \\(1 splats\\)")
+coating_test(slab 0 EXPECT ${coating_slab_expect} "splats: 1 bodies of step 1000 written"
+             ARGS ${coating_args} --arrived 1
+                  --splats ${CMAKE_CURRENT_BINARY_DIR}/coating_splats.dat coating_slab.dump)
+# The same atoms in xu yu zu: the coating's atoms at x = 1.5, 4.5, 7.5 one box length off in +x
+# (raw x extent 15), a quarter of the substrate in -y. Wrapping (height map, porosity) and the
+# periodic (largest-gap) extent must undo it.
+coating_test(unwrapped 0 EXPECT ${coating_slab_expect}
+             ARGS ${coating_args} --arrived 1 coating_unwrapped.dump)
+# The slab in SI units (l0 = 2.5e-6 m): flattening is scale-free, the lengths scale.
+coating_test(slab_si 0
+             EXPECT "thickness 5e-06 m .* 8 x 8 columns of 2\\.5e-06 x 2\\.5e-06 m"
+                    "roughness Ra 0 m Rq 0 m"
+                    "porosity 0\\.0000 \\(voxel 1\\.25e-06 x 1\\.25e-06 x 1\\.25e-06 m, probe 2\\.175e-06"
+                    " 0 of 1024 voxels"
+                    "flattening mean 1\\.2794"
+             ARGS --spacing 2.5e-6 --top 7.5e-6 --bonded c_st[2] coating_slab_si.dump)
+# A 2x2x1 hole in the coating's lower layer. At voxel 0.25 the empty voxels (centre farther than
+# 0.87 from every atom, counted by brute force) are the inner 6x6 at the hole's two middle voxel
+# levels: 72 of 32x32x8.
+coating_test(pore 0
+             EXPECT "thickness 2 m" "porosity 0\\.0088 .* 72 of 8192 voxels under the surface empty"
+             ARGS ${coating_args} --voxel 0.25 coating_pore.dump)
+# The same hole at the box edge, x in [0, 2]: the voxels by x = 0 are solid through the atoms at
+# x = 7.5 across the periodic boundary only, so the count stays 72.
+coating_test(pore_edge 0 EXPECT "porosity 0\\.0088 .* 72 of 8192 voxels under the surface empty"
+             ARGS ${coating_args} --voxel 0.25 coating_pore_edge.dump)
+# At the default voxel l0/2 a one-layer pore is invisible: every voxel centre lies within
+# sqrt(0.75^2 + 2 0.25^2) = 0.83 of an atom of the layer above or below.
+coating_test(pore_default_voxel 0 EXPECT "porosity 0\\.0000 .* 0 of 1024 voxels"
+             ARGS ${coating_args} coating_pore.dump)
+# Substrate jetted up one layer along the row y = 0.5, coated nowhere there, and a 1-layer
+# coating on the other rows: those columns take the substrate's height, so the surface is flat.
+coating_test(substrate_jet 0 EXPECT "thickness 1 m" "roughness Ra 0 m Rq 0 m"
+                                    "porosity 0\\.0000 .* 0 of 512 voxels"
+             ARGS ${coating_args} coating_jet.dump)
+# Body 1 bonded as a layer, body 2 a cube above it with no bonded pair.
+coating_test(de_bonded 0 EXPECT "bodies present 2, deposited 1, arrived 4"
+                                "deposition efficiency 0\\.2500" "thickness 1 m"
+             ARGS ${coating_args} --arrived 4 coating_de.dump)
+coating_test(de_exit 0 EXPECT "bodies present 2, deposited 1, arrived 2"
+                              "deposition efficiency 0\\.5000" "thickness 1 m"
+             ARGS --spacing 1 --top 3 --exit 6 coating_de.dump)
+# Half the footprint 1 layer, half 2 layers (body 2, 4x8x1): flattening 1.6120 (64 atoms, width
+# 8) and 1.5232 (32 atoms, width 0.5 (3 + 7) + 1).
+coating_test(roughness 0 EXPECT "thickness 1\\.5 m" "roughness Ra 0\\.5 m Rq 0\\.5 m"
+                                "flattening mean 1\\.5676 min 1\\.5232 max 1\\.6120 \\(2 splats\\)"
+             ARGS ${coating_args} coating_rough.dump)
+# A splat wider than half the box: body 1 a 1-layer 7x8 coating (56 atoms) on x = 0.5..6.5, with
+# x = 7.5 bare: x extent 6 (8 minus the largest gap, 2), y extent 7, flattening
+# (0.5 (6 + 7) + 1) / (6 56 / pi)^(1/3) = 1.5800; thickness 7/8, Ra 0.21875, Rq sqrt(7/64). The
+# body's first atom by id is at x = 0.5, so the minimum image from it gave x extent 7 (1.6854).
+set(coating_wide_expect
+    "^thickness 0\\.875 m" "roughness Ra 0\\.21875 m Rq 0\\.330719 m"
+    "porosity 0\\.0000 .* 0 of 448 voxels"
+    "flattening mean 1\\.5800 min 1\\.5800 max 1\\.5800 \\(1 splats\\)")
+coating_test(wide_splat 0 EXPECT ${coating_wide_expect} "splats: 1 bodies of step 1000 written"
+             ARGS ${coating_args}
+                  --splats ${CMAKE_CURRENT_BINARY_DIR}/coating_splats_wide.dat coating_wide.dump)
+# The same body shifted by 4 across the periodic boundary: x = 4.5..7.5 and 0.5..2.5, x = 3.5
+# bare, first atom by id at x = 4.5. The same answers.
+coating_test(wide_splat_edge 0 EXPECT ${coating_wide_expect}
+             ARGS ${coating_args} coating_wide_edge.dump)
+# Step 1000: body 2 in flight above a 1-layer coating; step 2000: it is the second layer.
+coating_test(frames_all 0
+             EXPECT "step 1000, 320 atoms" "deposited 1, arrived 2" "thickness 1 m"
+                    "step 2000, 320 atoms" "deposited 2, arrived 2" "thickness 2 m"
+                    "series: 2 snapshots written to .*/coating_series_all\\.dat"
+                    "splats: 2 bodies of step 2000 written"
+             ARGS ${coating_args} --frame all
+                  --series ${CMAKE_CURRENT_BINARY_DIR}/coating_series_all.dat
+                  --splats ${CMAKE_CURRENT_BINARY_DIR}/coating_splats_all.dat coating_frames.dump)
+coating_test(frames_last 0 EXPECT "^mps_coating: step 2000" "series: 1 snapshot written"
+             ARGS ${coating_args} --series ${CMAKE_CURRENT_BINARY_DIR}/coating_series_last.dat
+                  coating_frames.dump)
+
+coating_test(missing_mol 2 EXPECT "ERROR: coating_nomol\\.dump:9: no 'mol' column"
+             ARGS ${coating_args} coating_nomol.dump)
+coating_test(bonded_absent 2
+             EXPECT "ERROR: coating_slab\\.dump:9: no 'c_st\\[3\\]' column \\(--bonded\\)"
+             ARGS --spacing 1 --top 3 --bonded c_st[3] coating_slab.dump)
+coating_test(bad_value 2 EXPECT "ERROR: coating_badvalue\\.dump:12: z: not a number: 'abc'"
+             ARGS ${coating_args} coating_badvalue.dump)
+coating_test(triclinic 2 EXPECT "ERROR: coating_triclinic\\.dump:5: triclinic box"
+             ARGS ${coating_args} coating_triclinic.dump)
+coating_test(zero_atoms 2 EXPECT "ERROR: coating_zero\\.dump:4: zero atoms"
+             ARGS ${coating_args} coating_zero.dump)
+coating_test(missing_file 2 EXPECT "ERROR: no_such\\.dump: cannot open"
+             ARGS ${coating_args} no_such.dump)
+coating_test(no_spacing 2 EXPECT "ERROR: --spacing L0 is required"
+             ARGS --top 3 --bonded c_st[2] coating_slab.dump)
+coating_test(no_top 2 EXPECT "ERROR: --top ZS is required"
+             ARGS --spacing 1 --bonded c_st[2] coating_slab.dump)
+coating_test(no_criterion 2 EXPECT "ERROR: --bonded NAME or --exit Z is required"
+             ARGS --spacing 1 --top 3 coating_slab.dump)
+coating_test(arrived_too_few 2 EXPECT "ERROR: --arrived 1 is less than the 2 bodies deposited"
+             ARGS ${coating_args} --arrived 1 coating_rough.dump)
