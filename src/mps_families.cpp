@@ -392,7 +392,8 @@ int MPSFamilies::geometry(MPSFormulation &formulation)
                             "neighbourhood",
                             tag[i], size(i), dim);
     }
-    const bool failed = failure > 0.0 && plastic->state[i][mps::plastic::alpha] >= failure;
+    const bool failed = (failure > 0.0 && plastic->state[i][mps::plastic::alpha] >= failure) ||
+                        (eroding && (*eroding)[i]);
     detach[i] = bonded && (!ok[i] || failed) ? 1.0 : 0.0;
     if (detach[i] > 0.5) count++;
   }
@@ -410,6 +411,13 @@ int MPSFamilies::geometry(MPSFormulation &formulation)
   int all = 0;
   MPI_Allreduce(&count, &all, 1, MPI_INT, MPI_SUM, world);
   return all;
+}
+
+void MPSFamilies::erode(const std::vector<char> &flags, MPSFormulation &formulation)
+{
+  eroding = &flags;
+  refresh(formulation);
+  eroding = nullptr;
 }
 
 // A detached particle flies on as a free particle: it can leave a fixed box ("Lost atoms") or

@@ -67,6 +67,8 @@ class MPSFamilies : protected Pointers {
   bool failure_pending() const;
   // map to local indices, weights, formulation geometry, detachment, fixed-group flags
   void refresh(MPSFormulation &formulation);
+  // detach the owned particles flagged (erosion), as a refresh does
+  void erode(const std::vector<char> &flags, MPSFormulation &formulation);
   // reference to the current configuration; defgrad: each particle's material deformation
   // gradient (3x3 row-major), which becomes its fref
   void update_reference(const double *const *defgrad, MPSFormulation &formulation);
@@ -117,8 +119,9 @@ class MPSFamilies : protected Pointers {
   bigint overstretched = 0; // bonds beyond the reach at the last map (updated reference)
   bigint detached_in_run = 0, detach_warning_at = 1;
   std::vector<char> had_bonds;
-  std::vector<char> born_flags;          // owned atoms given a family by the last build
-  std::vector<mps::Mat<3>> fref_inverse; // scratch of a refresh, owned and ghost atoms
+  std::vector<char> born_flags;               // owned atoms given a family by the last build
+  const std::vector<char> *eroding = nullptr; // owned atoms to detach at this refresh
+  std::vector<mps::Mat<3>> fref_inverse;      // scratch of a refresh, owned and ghost atoms
   std::vector<char> fref_invertible;
 
   void map();

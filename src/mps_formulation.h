@@ -88,6 +88,7 @@ struct MPSPassReport {
   double max_distortion2 = 0.0;
   tagint bad = 0;
   std::string message;
+  int eroded = 0; // particles flagged for erosion (settings erode), on this rank
 };
 
 // One way of turning the families' motion into forces, a part of pair_style mps/elastoplastic.
@@ -116,12 +117,15 @@ class MPSFormulation : protected Pointers {
   virtual void cauchy_stress(int i, double *sigma) const = 0;
   // the material deformation gradients the reference update takes (null: not kept)
   virtual const double *const *kept_deformation() const { return nullptr; }
+  // per owned atom, 1: eroded by the last pass 1 (settings erode; empty: none)
+  virtual const std::vector<char> &eroding() const { return no_erosion; }
   virtual double memory_usage() const = 0;
 
   static std::unique_ptr<MPSFormulation> create(LAMMPS *lmp, const MPSModel &m);
 
  protected:
   MPSModel model;
+  std::vector<char> no_erosion;
 };
 
 } // namespace LAMMPS_NS

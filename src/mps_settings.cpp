@@ -83,6 +83,10 @@ MPSSettings MPSSettings::parse(LAMMPS *lmp, int narg, char **arg)
       else
         error->all(FLERR, "Unknown pair_style mps/elastoplastic bodies '{}': use type or molecule",
                    b);
+    } else if (key == "erode") {
+      s.erode = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (s.erode < 0.0 || s.erode >= 1.0)
+        error->all(FLERR, "pair_style mps/elastoplastic erode must lie in [0, 1), got {}", s.erode);
     } else if (key == "free_flight") {
       const std::string b = arg[iarg + 1];
       if (b == "skip")
@@ -99,6 +103,8 @@ MPSSettings MPSSettings::parse(LAMMPS *lmp, int narg, char **arg)
   if (s.update > 0.0 && !s.tensor())
     error->all(FLERR, "pair_style mps/elastoplastic update needs the tensor formulation (the "
                       "pairwise bonds measure strain from their reference length)");
+  if (s.erode > 0.0 && !s.tensor())
+    error->all(FLERR, "pair_style mps/elastoplastic erode needs the tensor formulation");
   if (s.update > 0.0 && s.kin == mps::Kinematics::plane_stress)
     error->all(FLERR, "pair_style mps/elastoplastic update is not available with plane_stress");
   if (!s.tensor() && s.hourglass != DEFAULT_HOURGLASS)

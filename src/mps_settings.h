@@ -36,6 +36,9 @@ struct MPSSettings {
   // a body in free flight (never touched, moving rigidly, far from every other body) carries
   // no stress: its internal forces are not computed until another body comes within reach
   bool skip_free_flight = true;
+  // erosion: a particle whose smallest principal stretch falls below this, or that inverts, is
+  // detached instead of stopping the run (0: never; tensor only)
+  double erode = 0.0;
 
   // The settings of a pair_style command, from the defaults (a re-issued pair_style does not
   // inherit the previous one's keywords); errors name the keyword.

@@ -122,6 +122,15 @@ void MPSTensor::detached_state(int i)
   if (model.plastic) model.plastic->keep_state(i);
 }
 
+// whether the material deformation gradient F has inverted, or a principal stretch below s
+template <int D> bool MPSTensor::crushed(const Mat<D> &F, double s)
+{
+  if (mps::determinant(F) <= 0.0) return true;
+  const Mat<D> C = mps::right_cauchy_green(F);
+  if (mps::smallest_eigenvalue_bound(C) >= s * s) return false;
+  return mps::smallest_eigenvalue(C) < s * s;
+}
+
 // det of the material's deformation gradient F fref of particle i, for the inverted-particle
 // message only (fref is the identity without reference updates).
 template <int D> double MPSTensor::material_jacobian(int i, const Mat<D> &F) const
@@ -159,6 +168,8 @@ MPSPassReport MPSTensor::particle_pass(const MPSTally &tally, bool reuse_frozen)
   const double dt = update->dt;
   const bool limit_due = estimator.due();
   const bool reuse = reuse_frozen && !EFLAG;
+  const double erode = model.settings.erode;
+  if (erode > 0.0) eroded.assign(nlocal, 0);
   mps::StableStep<D> limit;
   for (int i = 0; i < nlocal; i++) {
     if (reuse && fam.frozen[i] == 2) continue;
@@ -209,6 +220,14 @@ MPSPassReport MPSTensor::particle_pass(const MPSTally &tally, bool reuse_frozen)
             const double d = F3.a[a][b] - (a == b ? 1.0 : 0.0);
             report.max_distortion2 = MAX(report.max_distortion2, d * d);
           }
+      }
+      // erosion: a particle crushed below the smallest stretch (or inverted) is detached by the
+      // caller, which repeats the pass; it carries no stress meanwhile
+      if (erode > 0.0 && crushed(Fs, erode)) {
+        eroded[i] = 1;
+        report.eroded++;
+        detached_state(i);
+        continue;
       }
       Mat<3> tau, P3;
       Mat<2> P2;

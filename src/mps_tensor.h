@@ -29,6 +29,9 @@ class MPSTensor : public MPSFormulation {
   const double *const *kept_deformation() const override { return defgrad; }
   double memory_usage() const override;
 
+ public:
+  const std::vector<char> &eroding() const override { return eroded; }
+
  private:
   int ncoef; // D * D + 1: B row-major, then k
   int nmax = 0;
@@ -37,12 +40,14 @@ class MPSTensor : public MPSFormulation {
   double **defgrad = nullptr;   // material F (keep_fields only)
   double **kirchhoff = nullptr; // tau (keep_fields only)
   double **coef = nullptr;      // owned and ghost
+  std::vector<char> eroded;     // owned: flagged by the last pass 1 (settings erode)
 
   template <int D, bool EFLAG, bool PERIODIC, bool PLASTIC, bool PLANE_STRESS>
   MPSPassReport particle_pass(const MPSTally &tally, bool reuse);
   template <int D, bool VFLAG, bool PERIODIC>
   void force_pass(const MPSTally &tally, bool skip_fixed);
   void detached_state(int i);
+  template <int D> static bool crushed(const mps::Mat<D> &F, double s);
   template <int D> double material_jacobian(int i, const mps::Mat<D> &F) const;
 };
 

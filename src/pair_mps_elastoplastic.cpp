@@ -45,8 +45,8 @@ PairMPSElastoplastic::PairMPSElastoplastic(LAMMPS *lmp)
   restartinfo = 0;
   // compute pair mps/elastoplastic: [1] touching contact pairs, [2] bonded contact pairs,
   // [3] detached particles (no bond left: fragments or failed particles), [4] reference updates,
-  // [5] bodies in free flight (not computed: free_flight skip)
-  nextra = 5;
+  // [5] bodies in free flight (not computed: free_flight skip), [6] particles eroded (erode)
+  nextra = 6;
   pvector = new double[nextra];
   for (int k = 0; k < nextra; k++) pvector[k] = 0.0;
   one_coeff = 0;
@@ -458,6 +458,7 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
   pvector[2] = 0.0;
   pvector[3] = comm->me == 0 ? static_cast<double>(nupdates) : 0.0; // summed over ranks
   pvector[4] = comm->me == 0 ? static_cast<double>(flight->sleeping_bodies()) : 0.0;
+  pvector[5] = comm->me == 0 ? static_cast<double>(neroded) : 0.0;
   for (int i = 0; i < atom->nlocal; i++)
     if (families->empty(i)) pvector[2] += 1.0;
   if (have_contact) contact_forces(eflag_either != 0, vflag_either != 0);
@@ -515,7 +516,17 @@ void PairMPSElastoplastic::internal_forces(int eflag, int vflag)
   const MPSTally tally{eflag_global, eflag_atom, vflag_global, vflag_atom,
                        &eng_vdwl,    eatom,      virial,       vatom};
   for (int attempt = 0; attempt < 2; attempt++) {
-    const auto report = form->particles(tally, ev, families->coefficients_kept);
+    auto report = form->particles(tally, ev, families->coefficients_kept);
+    // erosion: the crushed particles are detached and the pass repeated (its energies too)
+    for (int round = 0; set.erode > 0.0 && round < 4; round++) {
+      int crushed = 0;
+      MPI_Allreduce(&report.eroded, &crushed, 1, MPI_INT, MPI_SUM, world);
+      if (crushed == 0) break;
+      families->erode(form->eroding(), *form);
+      neroded += crushed;
+      if (ev) ev_init(eflag, vflag);
+      report = form->particles(tally, ev, false);
+    }
     if (estimator.due()) estimator.set_local({report.dt, report.stretch, report.limit_tag});
     mps_collective_error(lmp, report.bad, report.message);
     if (attempt > 0 || estimator.measuring()) break;

@@ -101,6 +101,7 @@ class PairMPSElastoplastic : public Pair, public MPSForwarder {
   MPSStepEstimator estimator;
   bool have_contact = false;
   bigint nupdates = 0; // reference updates since the pair style was defined
+  bigint neroded = 0;  // particles eroded (keyword erode) since the pair style was defined
 
   int *type_material = nullptr; // index into the materials, -1 if unset
   int *type_body = nullptr;     // body id, 0 if unset

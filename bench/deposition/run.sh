@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # Coating build-up (issue 18): examples/deposition/in.deposition, a stream of copper particles
 # (d 20 um, diameters 16/20/24 um, 650 +- 100 m/s, one every 20 ns) onto a copper substrate.
-#   skip     a stream of 30 particles (n 6, footprint 5 d) with free_flight skip and compute, one
+#   skip     a stream of 15 particles (n 6, footprint 5 d) with free_flight skip and compute, one
 #            rank each, side by side: wall time, pair time, the outcome of both
-#   ranks    the same stream (skip) on 1 and 2 ranks, fix balance rcb on and off on 2: wall time
-#            and whether the final dumps agree to the bit
+#   flight   the same pair with the insertion band 20 d above the substrate (a longer flight)
+#   ranks    the same stream (skip) on 2 ranks without balancing, with fix balance rcb (by
+#            particle count) and rcb weighted by time: wall time, and whether the final dumps
+#            agree with the 1-rank run to the bit
 #   coating  the 100-particle stream on 2 ranks with pictures, and tools/coating_report.sh
 # Usage: bench/deposition/run.sh [--lmp PATH] [--plugin PATH] [--coating PATH] [--only GROUP]...
-#   (default: all; about an hour on 2 cores). Each run writes out/NAME/ (kept: delete it to
+#   (default: all; about 45 minutes on 2 cores). Each run writes out/NAME/ (kept: delete it to
 #   rerun); --report prints the table from what is there.
 set -euo pipefail
 HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -31,7 +33,7 @@ resolve_plugin
 mpi_env
 mkdir -p "$OUT"
 want() { [ ${#ONLY[@]} -eq 0 ] || [[ " ${ONLY[*]} " == *" $1 "* ]]; }
-STREAM=(-var count 30 -var n 6 -var footprint 5)
+STREAM=(-var count 15 -var n 6 -var footprint 5)
 
 run() { # NAME NP lmp-args...: one run, unless its log ends with the deck's summary
   local name=$1 np=$2; shift 2
@@ -46,13 +48,19 @@ run() { # NAME NP lmp-args...: one run, unless its log ends with the deck's summ
 
 if [ $REPORT -eq 0 ]; then
   if want skip; then
-    run stream30_skip 1 "${STREAM[@]}" -var skip skip -var balance no &
-    run stream30_compute 1 "${STREAM[@]}" -var skip compute -var balance no
+    run stream15_skip 1 "${STREAM[@]}" -var skip skip -var balance no &
+    run stream15_compute 1 "${STREAM[@]}" -var skip compute -var balance no
+    wait
+  fi
+  if want flight; then # a longer flight: the band 20 d above the substrate
+    run stream15_high_skip 1 "${STREAM[@]}" -var height 20 -var skip skip -var balance no &
+    run stream15_high_compute 1 "${STREAM[@]}" -var height 20 -var skip compute -var balance no
     wait
   fi
   if want ranks; then
-    run stream30_np2 2 "${STREAM[@]}" -var balance no
-    run stream30_np2_rcb 2 "${STREAM[@]}" -var balance yes
+    run stream15_np2 2 "${STREAM[@]}" -var balance no
+    run stream15_np2_rcb 2 "${STREAM[@]}" -var balance rcb
+    run stream15_np2_time 2 "${STREAM[@]}" -var balance time
   fi
   if want coating; then
     run coating100 2 -var count 100 -var n 6 -var footprint 5 -var images yes
@@ -64,12 +72,13 @@ fi
 # the table: wall time, the share of the time in the pair style, the particle-steps asleep, the
 # outcome
 pair_share() { sed -n 's/^Pair *| [^|]*| [^|]*| [^|]*| [^|]*| *\([0-9.]*\).*/\1/p' "$1" | awk '{s += $1; n++} END {if (n) printf "%.1f", s / n}'; }
-asleep() { # the mean over thermo lines of bodies asleep (c_cpair[5]) / particles present
+asleep() { # the mean over thermo lines of the bodies asleep (c_cpair[5], the substrate too while
+           # untouched) and of the particles present (v_present)
   awk '/^ *Step/ {for (k = 1; k <= NF; k++) {if ($k == "c_cpair[5]") a = k; if ($k == "v_present") p = k}; on = 1; next}
-       on && /^ *[0-9]/ && NF > p {if ($p > 0) {s += ($a - ($a > $p ? 1 : 0)) / ($p + 1); n++}}
-       /^Loop/ {on = 0} END {if (n) printf "%.2f", s / n}' "$1"
+       on && /^ *[0-9]/ && NF >= p {s += $a; q += $p; n++}
+       /^Loop/ {on = 0} END {if (n) printf "%.2f of %.1f", s / n, q / n}' "$1"
 }
-echo "| run | ranks | wall (s) | pair share of the loop (%) | bodies asleep (mean share) | outcome |"
+echo "| run | ranks | wall (s) | pair share of the loop (%) | bodies asleep of particles present (means) | outcome |"
 echo "|---|---|---|---|---|---|"
 for d in "$OUT"/*/; do
   [ -s "$d/log.lammps" ] || continue
@@ -79,12 +88,12 @@ for d in "$OUT"/*/; do
     "$(pair_share "$d/log.lammps")" "$(asleep "$d/log.lammps")" \
     "$(sed -n 's/^MPS deposition: .*: \(inserted .*\)/\1/p' "$d/log.lammps")"
 done
-if [ -s "$OUT/stream30_np2/deposition.dump" ] && [ -s "$OUT/stream30_skip/deposition.dump" ]; then
-  for other in stream30_np2 stream30_np2_rcb; do
+if [ -s "$OUT/stream15_np2/deposition.dump" ] && [ -s "$OUT/stream15_skip/deposition.dump" ]; then
+  for other in stream15_np2 stream15_np2_rcb stream15_np2_time; do
     [ -s "$OUT/$other/deposition.dump" ] || continue
-    cmp -s "$OUT/stream30_skip/deposition.dump" "$OUT/$other/deposition.dump" \
-      && echo "$other: final dump identical to stream30_skip (1 rank), byte for byte" \
-      || echo "$other: dump differs from stream30_skip (1 rank)"
+    cmp -s "$OUT/stream15_skip/deposition.dump" "$OUT/$other/deposition.dump" \
+      && echo "$other: final dump identical to stream15_skip (1 rank), byte for byte" \
+      || echo "$other: dump differs from stream15_skip (1 rank)"
   done
 fi
 [ -s "$OUT/coating100/report.txt" ] && { echo "## coating100"; cat "$OUT/coating100/report.txt"; }

@@ -229,23 +229,23 @@ foreach(form tensor pairwise)
   endforeach()
 endforeach()
 
-# Coating build-up (issue 18): examples/deposition/in.deposition, a stream of 5 copper particles
-# (diameters 16/20/24 um at 4 spacings per 20 um, 450 +- 150 m/s, one every 25 ns) onto a
-# 3 d x 3 d periodic copper substrate, bodies by molecule, fix deposit, free_flight skip, fix
-# balance rcb on 2 ranks: 5 inserted, 2 bonded, none rebounded (the rest touch the coating
-# unbonded), on 1 and 2 ranks, and the final snapshot against the reference made on 1 rank:
+# Coating build-up (issue 18): examples/deposition/in.deposition, a stream of 6 copper particles
+# (diameters 16/20/24 um at 4 spacings per 20 um, 450 +- 150 m/s, one every 25 ns, made by
+# create_atoms between runs) onto a 3 d x 3 d periodic copper substrate, bodies by molecule,
+# free_flight skip, fix balance rcb on 2 and 4 ranks: 6 inserted, 3 bonded, 3 rebounded (and
+# deleted), on 1, 2 and 4 ranks, and the final snapshot against the reference made on 1 rank:
 #   lmp -in examples/deposition/in.deposition -var src examples/deposition -var plugin ... \
-#       -var count 5 -var footprint 3 -var n 4 -var every 25e-9 -var settle 100e-9 -var v 450 \
+#       -var count 6 -var footprint 3 -var n 4 -var every 25e-9 -var settle 100e-9 -var v 450 \
 #       -var dv 150   (its last snapshot: reference/deposition_small.dump)
-# Tolerance: positions rtol 1e-9 with atol 1e-13 m, the rest 1e-9 of their scale (1 and 2 ranks
-# in fact agree bitwise: every sum runs in atom-ID order and fix deposit draws the same numbers
-# on every rank).
+# Tolerance: positions rtol 1e-9 with atol 1e-13 m, the rest 1e-9 of their scale (the rank
+# counts in fact agree bitwise: every sum runs in atom-ID order, and the insertions draw the
+# same numbers on every rank).
 set(deposition ${PROJECT_SOURCE_DIR}/examples/deposition)
-set(dep_vars "count=5;footprint=3;n=4;every=25e-9;settle=100e-9;v=450;dv=150;expect=i5_b2_r0")
+set(dep_vars "count=6;footprint=3;n=4;every=25e-9;settle=100e-9;v=450;dv=150;expect=i6_b3_r3")
 set(dep_tol "--rtol 1e-9 --atol 1e-13 --col vz:0:1e-7 --col f_plast[2]:0:1e-6")
-foreach(np 1 2)
+foreach(np 1 2 4)
   mps_add_deck_test(NAME validation.deposition.small.np${np} DECK ${deposition}/in.deposition
                     NP ${np} VARS "${dep_vars}"
                     COMPARE "deposition.dump:reference/deposition_small.dump:${dep_tol} --frame last"
-                    CHECK_LOG "MPS CHECK PASS deposition i5_b2_r0" LABELS validation deposition)
+                    CHECK_LOG "MPS CHECK PASS deposition i6_b3_r3" LABELS validation deposition)
 endforeach()

@@ -6,6 +6,8 @@
 
 #include "mps_fixture.h"
 
+#include "atom.h"
+
 #include <cmath>
 #include <string>
 #include <vector>
@@ -240,6 +242,38 @@ TEST_F(MPSBodies, DisplacedBodyWakes)
             "run 0"});
   EXPECT_EQ(evaluate("c_pairs[5]"), 0.0);
   EXPECT_GT(evaluate("pe"), 0.0);
+}
+
+// Erosion (pair_style ... erode s): inverted particles, or particles crushed below the smallest
+// principal stretch s, are detached instead of stopping the run; the rest carry on.
+TEST_F(MPSBodies, ErosionDetachesCrushedParticles)
+{
+  EXPECT_LAMMPS_ERROR("pair_style mps/elastoplastic erode must lie in \\[0, 1\\), got 1.5",
+                      command("pair_style mps/elastoplastic tensor plane_strain erode 1.5"));
+  EXPECT_LAMMPS_ERROR("pair_style mps/elastoplastic erode needs the tensor formulation",
+                      command("pair_style mps/elastoplastic pairwise plane_strain erode 0.1"));
+  box(false);
+  block("a", 0, 16, 0, 6);
+  set_pair("tensor plane_strain re 3.0 erode 0.1");
+  commands({"compute pairs all pair mps/elastoplastic", "run 0"});
+  EXPECT_EQ(evaluate("c_pairs[6]"), 0.0);
+  // the left end mirrored about x = 0: det F = -1 there, as in MPSDeckErrors.InvertedParticles
+  double **x = lmp->atom->x;
+  for (int i = 0; i < lmp->atom->nlocal; i++)
+    if (x[i][0] < 3.5 * L0) x[i][0] = -x[i][0];
+  EXPECT_NO_THROW(command("run 0"));
+  EXPECT_GT(evaluate("c_pairs[6]"), 0.0);
+  EXPECT_EQ(evaluate("c_pairs[3]"), evaluate("c_pairs[6]")) << "the eroded are the detached";
+  // a uniform compression to 0.05 in x: every particle is crushed below 0.1
+  open();
+  load_plugin();
+  box(false);
+  block("a", 0, 16, 0, 6);
+  set_pair("tensor plane_strain erode 0.1");
+  commands({"compute pairs all pair mps/elastoplastic", "run 0"});
+  map_positions({Vec3{0.05, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}});
+  EXPECT_NO_THROW(command("run 0"));
+  EXPECT_EQ(evaluate("c_pairs[6]"), evaluate("count(all)"));
 }
 
 // A body created between runs (create_atoms ... mol) gets its family at the next run: the same
