@@ -301,6 +301,35 @@ bool MPSContact::bonded(const double *const *interface_state, int i, int j) cons
   return mps::bonded(lw, criterion_value(interface_state, lw, i, j));
 }
 
+// A particle within the contact distance of another body's would be pushed off by the contact
+// stiffness at once, far from any physical state (fix deposit's near, or the insertion region,
+// leaves too little room).
+tagint MPSContact::newborn_overlap(const std::vector<char> &born, std::string &message) const
+{
+  double **x = atom->x;
+  const int *type = atom->type;
+  const tagint *tag = atom->tag;
+  tagint bad = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!born[i]) continue;
+    for (int c = offset[i]; c < offset[i + 1]; c++) {
+      const int j = partner[c];
+      const double d = law[type[i]][type[j]].distance;
+      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+      const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+      if (r >= d || (bad > 0 && tag[i] >= bad)) continue;
+      bad = tag[i];
+      message =
+          fmt::format("Step {}: atom {} of body {}, just created (fix deposit, create_atoms), "
+                      "lies {:.6g} from atom {} of body {}, within the contact distance "
+                      "{:.6g}: the new body overlaps another (leave more room: fix deposit "
+                      "near, or the insertion region)",
+                      update->ntimestep, tag[i], bodies->of(i), r, tag[j], bodies->of(j), d);
+    }
+  }
+  return bad;
+}
+
 void MPSContact::count_pairs(const double *const *interface_state, int i, int &touching,
                              int &bonds) const
 {

@@ -74,14 +74,15 @@ class MPSContact : protected Pointers {
   static constexpr int criterion_first = 6, criterion_count = 4;
   // whether the pair of local atoms i and j (different bodies) is bonded, from their state rows
   bool bonded(const double *const *interface_state, int i, int j) const;
+  // A body just created must not overlap another: the lowest ID of a newborn owned atom (born)
+  // closer than the contact distance to a particle of another body (0: none), with the message
+  tagint newborn_overlap(const std::vector<char> &born, std::string &message) const;
   // owned atom i's partners of other bodies within the contact distance, and its bonded pairs,
   // at the positions and states of the last force evaluation
   void count_pairs(const double *const *interface_state, int i, int &touching, int &bonds) const;
   const mps::ContactLaw &law_of(int itype, int jtype) const { return law[itype][jtype]; }
-  // the contact partners of the last refresh: owned atom i's are partner_list()[offset[i] ..
-  // offset[i + 1]) (local indices)
+  // the contact partners of the last refresh: owned atom i has offset[i + 1] - offset[i]
   const std::vector<int> &partner_offsets() const { return offset; }
-  const std::vector<int> &partner_list() const { return partner; }
 
   bool needs_velocity = false; // damping or friction: ghost velocities
   bool adhesion = false;       // some pair bonds

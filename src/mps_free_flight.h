@@ -36,7 +36,6 @@ class MPSFreeFlight : protected Pointers {
   // partners within the list's cutoff; null between rebuilds) those near another body; then
   // flags the owned atoms of sleeping bodies (collective)
   void check(const std::vector<int> *contact_offset);
-  bool enabled() const { return on; }
   // per owned atom: 1 while its body sleeps (null: none of this rank's sleeps)
   const unsigned char *idle() const { return any_idle ? idle_flags.data() : nullptr; }
   bigint sleeping_bodies() const; // on every rank

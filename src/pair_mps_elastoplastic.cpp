@@ -21,7 +21,6 @@
 #include "error.h"
 #include "force.h"
 #include "group.h"
-#include "math_extra.h"
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
@@ -428,7 +427,11 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
   if (rebuilt) {
     families->refresh(*form);
     if (have_contact) contact_model->refresh(list);
-    if (newborn && have_contact) check_newborn_overlap();
+    if (newborn && have_contact) {
+      std::string message;
+      const tagint bad = contact_model->newborn_overlap(families->born(), message);
+      mps_collective_error(lmp, bad, message);
+    }
   } else if (families->failure_pending()) {
     families->refresh(*form);
   }
@@ -472,38 +475,6 @@ void PairMPSElastoplastic::build_families()
   const bool newborn = fixref->built;
   families->build(newborn);
   flight->born(families->born());
-}
-
-// A body just created must not overlap another: a particle within the contact distance of
-// another body's would be pushed off by the contact stiffness at once, far from any physical
-// state (fix deposit's near, or the insertion region, leaves too little room).
-void PairMPSElastoplastic::check_newborn_overlap()
-{
-  const auto &born = families->born();
-  const auto &offset = contact_model->partner_offsets();
-  const auto &partner = contact_model->partner_list();
-  double **x = atom->x;
-  const int *type = atom->type;
-  const tagint *tag = atom->tag;
-  tagint bad = 0;
-  std::string message;
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!born[i]) continue;
-    for (int c = offset[i]; c < offset[i + 1]; c++) {
-      const int j = partner[c];
-      const double d = contact_model->law_of(type[i], type[j]).distance;
-      const double r = std::sqrt(MathExtra::distsq3(x[i], x[j]));
-      if (r >= d || (bad > 0 && tag[i] >= bad)) continue;
-      bad = tag[i];
-      message =
-          fmt::format("Step {}: atom {} of body {}, just created (fix deposit, create_atoms), "
-                      "lies {:.6g} from atom {} of body {}, within the contact distance "
-                      "{:.6g}: the new body overlaps another (leave more room: fix deposit "
-                      "near, or the insertion region)",
-                      update->ntimestep, tag[i], body_map->of(i), r, tag[j], body_map->of(j), d);
-    }
-  }
-  mps_collective_error(lmp, bad, message);
 }
 
 // The internal (family) forces on the owned atoms, added to f. When some F strays too far from

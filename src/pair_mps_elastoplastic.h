@@ -125,7 +125,6 @@ class PairMPSElastoplastic : public Pair, public MPSForwarder {
   bool warned_reach = false; // warn_reach() spoke in this run
   void contact_forces(bool eflag, bool vflag);
   void build_families();
-  void check_newborn_overlap();
 };
 
 } // namespace LAMMPS_NS
