@@ -24,6 +24,8 @@
 //   that gap. This equals the minimum-image extent for a body narrower than L/2 and stays right
 //   for a wider one (a splat of flattening ~3 is 60 um wide in a 100 um box).
 
+#include "dump_text.h"
+
 #include <algorithm>
 #include <array>
 #include <cerrno>
@@ -40,6 +42,8 @@
 #include <vector>
 
 namespace {
+
+using namespace mps_dump;
 
 constexpr int kOk = 0;
 constexpr int kError = 2;
@@ -75,49 +79,11 @@ const char *const kUsage =
     "lengths are in the dump's units (metres for SI)\n"
     "exit status: 0 success, 2 usage or input error\n";
 
-// Usage and input problems: reported by main() and turned into exit status 2.
-struct InputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-std::vector<std::string_view> split(std::string_view s)
-{
-  std::vector<std::string_view> out;
-  size_t i = 0;
-  while (i < s.size()) {
-    while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
-    if (i == s.size()) break;
-    size_t j = i;
-    while (j < s.size() && s[j] != ' ' && s[j] != '\t') ++j;
-    out.push_back(s.substr(i, j - i));
-    i = j;
-  }
-  return out;
-}
-
-bool starts_with(std::string_view s, std::string_view prefix)
-{
-  return s.substr(0, prefix.size()) == prefix;
-}
-
 // The field must be the whole token and finite: positions feed floor() and cell indices.
-bool to_double(std::string_view field, double &value)
+bool to_finite(std::string_view field, double &value)
 {
-  std::string text(field);
-  char *end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  return !text.empty() && end == text.c_str() + text.size() && std::isfinite(value);
+  return to_double(field, value) && std::isfinite(value);
 }
-
-bool to_int(std::string_view field, long long &value)
-{
-  std::string text(field);
-  char *end = nullptr;
-  errno = 0;
-  value = std::strtoll(text.c_str(), &end, 10);
-  return !text.empty() && end == text.c_str() + text.size() && errno != ERANGE;
-}
-
 struct Snapshot {
   long long step = 0;
   std::array<double, 3> lo{}, hi{};
@@ -126,39 +92,6 @@ struct Snapshot {
   std::vector<double> x, y, z, bonded;
 
   size_t natoms() const { return id.size(); }
-};
-
-class LineReader {
- public:
-  explicit LineReader(const std::string &path) : path_(path), in_(path)
-  {
-    if (!in_) throw InputError(path + ": cannot open");
-  }
-
-  bool next(std::string &line)
-  {
-    if (!std::getline(in_, line)) return false;
-    ++lineno_;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    return true;
-  }
-
-  std::string require(const char *what)
-  {
-    std::string line;
-    if (!next(line)) fail(std::string("unexpected end of file, expected ") + what);
-    return line;
-  }
-
-  [[noreturn]] void fail(const std::string &message) const
-  {
-    throw InputError(path_ + ":" + std::to_string(lineno_) + ": " + message);
-  }
-
- private:
-  std::string path_;
-  std::ifstream in_;
-  int lineno_ = 0;
 };
 
 // Reads one snapshot at a time, so that --frame all never holds more than one.
@@ -223,8 +156,8 @@ class DumpReader {
     for (int axis = 0; axis < 3; ++axis) {
       std::string bounds = in_.require("box bounds");
       auto fields = split(bounds);
-      if (fields.size() != 2 || !to_double(fields[0], s.lo[axis]) ||
-          !to_double(fields[1], s.hi[axis]))
+      if (fields.size() != 2 || !to_finite(fields[0], s.lo[axis]) ||
+          !to_finite(fields[1], s.hi[axis]))
         in_.fail("bad box bounds line '" + bounds + "'");
       if (axis < 2) {
         if (!(s.hi[axis] > s.lo[axis])) in_.fail("empty box along " + std::string(1, "xy"[axis]));
@@ -274,7 +207,7 @@ class DumpReader {
       };
       auto number = [&](size_t c) {
         double v = 0;
-        if (!to_double(fields[c], v))
+        if (!to_finite(fields[c], v))
           in_.fail(names[c] + ": not a number: '" + std::string(fields[c]) + "'");
         return v;
       };
@@ -611,7 +544,7 @@ void print_summary(const Result &r)
 double parse_number(const std::string &text, const std::string &option, bool positive)
 {
   double v = 0;
-  if (!to_double(text, v) || (positive && !(v > 0)))
+  if (!to_finite(text, v) || (positive && !(v > 0)))
     throw InputError(option + ": expected a " + (positive ? "positive " : "") + "number, got '" +
                      text + "'");
   return v;
