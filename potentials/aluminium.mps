@@ -28,6 +28,7 @@ material Al_1100
   tensile_strength      90e6     # [1] UTS, 1100-O typical (annealed, as copper.mps)
   taylor_quinney        0.9      # common choice for metals (Taylor & Quinney 1934)
   johnson_cook          148.4e6 345.5e6 0.183 0.001 0.895 1.0   # [2] A B n C m rate0
+  hardening             johnson_cook   # the law used ('fix mps/plastic hardening curve': the curve)
   # The multilinear curve tabulated from [2] at the reference rate and temperature,
   # sigma = A + B eps_p^n at eps_p = 0, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2, as total strain
   # eps_p + sigma/E: derived, not a measured curve.

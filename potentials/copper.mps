@@ -13,6 +13,7 @@ material Cu_OFHC
   tensile_strength      220e6    # [1] UTS
   taylor_quinney        0.9      # common choice for metals (Taylor & Quinney 1934)
   johnson_cook          90e6 292e6 0.31 0.025 1.09 1.0   # [2] A B n C m rate0
+  hardening             johnson_cook   # the law used ('fix mps/plastic hardening curve': the curve)
   # The multilinear curve (the paper's model) tabulated from [2] at the reference rate and
   # temperature, sigma = A + B eps_p^n at eps_p = 0, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2, as
   # total strain eps_p + sigma/E: derived, not a measured curve.

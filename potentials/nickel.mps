@@ -24,6 +24,7 @@ material Ni_200
   tensile_strength      462e6    # [1] UTS, annealed, typical
   taylor_quinney        0.9      # common choice for metals (Taylor & Quinney 1934)
   johnson_cook          163e6 648e6 0.33 0.006 1.44 1.0   # [2] A B n C m rate0
+  hardening             johnson_cook   # the law used ('fix mps/plastic hardening curve': the curve)
   # The multilinear curve tabulated from [2] at the reference rate and temperature,
   # sigma = A + B eps_p^n at eps_p = 0, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2, as total strain
   # eps_p + sigma/E: derived, not a measured curve.

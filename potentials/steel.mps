@@ -14,6 +14,7 @@ material steel_4340
   tensile_strength      1.2e9    # ~UTS of quenched and tempered 4340 (handbook)
   taylor_quinney        0.9
   johnson_cook          792e6 510e6 0.26 0.014 1.03 1.0   # [2]
+  hardening             johnson_cook   # the law used ('fix mps/plastic hardening curve': the curve)
   # curve tabulated from [2] at the reference rate and temperature (derived, not measured)
   curve 0.00396   792e6
   curve 0.0147301 946.018e6

@@ -38,6 +38,7 @@ material Ti_grade2_jc
   tensile_strength      345e6    # [1] UTS, minimum (as titanium.mps)
   taylor_quinney        0.9      # common choice for metals (Taylor & Quinney 1934)
   johnson_cook          275e6 355.846e6 1.0 0.014 1.1 1.0   # A B n: [2]; C m: [3]; constructed
+  hardening             johnson_cook   # the law used ('fix mps/plastic hardening curve': the curve)
   # The multilinear curve tabulated from the JC line above at the reference rate and
   # temperature, sigma = A + B eps_p^n at eps_p = 0, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2, as
   # total strain eps_p + sigma/E: derived, not a measured curve (up to eps_p 0.2 it is [2]).

@@ -88,12 +88,11 @@ void FixMPSDt::end_of_step()
 
 void FixMPSDt::reset()
 {
-  const auto lim = pair->stable_step();
-  if (!std::isfinite(lim.dt)) return; // no particle
-  limit[0] = lim.dt;
-  limit[1] = lim.stretch;
-  limit[2] = static_cast<double>(lim.tag);
-  double dt = fraction * lim.dt;
+  const double estimate = pair->stable_dt();
+  if (!std::isfinite(estimate)) return; // no particle
+  limit[0] = estimate;
+  particle_at = -1;
+  double dt = fraction * estimate;
   if (dt_min > 0.0 && dt < dt_min) dt = dt_min;
   if (dt_max > 0.0 && dt > dt_max) dt = dt_max;
   if (dt == update->dt) return;
@@ -112,5 +111,11 @@ double FixMPSDt::compute_scalar()
 
 double FixMPSDt::compute_vector(int n)
 {
+  if (n > 0 && particle_at != update->ntimestep) {
+    const auto lim = pair->limiting_particle();
+    limit[1] = lim.stretch;
+    limit[2] = static_cast<double>(lim.tag);
+    particle_at = update->ntimestep;
+  }
   return limit[n];
 }

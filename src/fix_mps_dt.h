@@ -19,7 +19,7 @@ namespace LAMMPS_NS {
 // fraction of the pair style's current stable estimate (l0 / (c + |v|) times the smallest
 // principal stretch of the most compressed particle), within optional bounds. Global scalar:
 // the time step in force; global vector: [1] the estimate, [2] the stretch and [3] the atom ID
-// of the particle that sets it.
+// of the particle that sets it (found when asked: a collective, as thermo output is).
 class FixMPSDt : public Fix {
  public:
   FixMPSDt(class LAMMPS *, int, char **);
@@ -35,6 +35,7 @@ class FixMPSDt : public Fix {
   double dt_min, dt_max; // 0: no bound
   class PairMPSElastoplastic *pair;
   double limit[3];
+  bigint particle_at = -1; // the step whose limiting particle limit[1..2] hold
   void reset();
 };
 

@@ -7,11 +7,12 @@
 #include "fix_mps_plastic.h"
 #include "mps_collective.h"
 #include "mps_contact.h"
+#include "mps_exact_sum.h"
 #include "mps_partner_order.h"
 #include "pair_mps_elastoplastic.h"
 
-#include "kernel/conduction.h"
-#include "kernel/plastic_state.h"
+#include "kernel/interaction/conduction.h"
+#include "kernel/material/plastic_state.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -164,7 +165,7 @@ void FixMPSHeat::find_partners()
   for (int i = 0; i < nlocal && !unmeasured; i++) unmeasured = !(n0[atom->type[i]] > 0.0);
   MPI_Allreduce(&unmeasured, &any, 1, MPI_INT, MPI_MAX, world);
   if (any) measure_density();
-  mps_partners_by_id(list, atom->tag, nlocal, offset, partner);
+  mps_partners_by_id(list, atom->tag, atom->x, nlocal, offset, partner);
   conductance.resize(partner.size());
   // an interface pair is seen from both ends: its heat is counted from the lower body's end
   tallied.assign(partner.size(), 0);
@@ -226,9 +227,14 @@ void FixMPSHeat::measure_touch()
       const double re = 0.5 * (pair->family_radius(ti, ti) + pair->family_radius(tj, tj));
       touch_weight[i] += mps::conduction_weight(r, re);
     }
-  sending = Channel::touch;
+  forward({"touch weights", nullptr, touch_weight.data(), 0, 1});
+}
+
+void FixMPSHeat::forward(const MPSChannel &channel)
+{
+  sending = &channel;
   comm->forward_comm(this);
-  sending = Channel::temperature;
+  sending = nullptr;
 }
 
 // After the force evaluation: the trial temperatures (heated by this step's plastic work)
@@ -243,7 +249,8 @@ void FixMPSHeat::post_force(int)
   double **x = atom->x;
   const double *volume = pair->particle_volumes();
   constexpr int T = mps::plastic::temperature;
-  comm->forward_comm(this);
+  const MPSChannel temperatures{"temperatures", plastic->trial, nullptr, T, 1};
+  forward(temperatures);
   measure_touch();
 
   // conductances at the current positions, and the fastest particle's rate sum G / C
@@ -280,14 +287,14 @@ void FixMPSHeat::post_force(int)
   const double h = dt / substeps;
   change.resize(nlocal);
   for (int s = 0; s < substeps; s++) {
-    if (s > 0) comm->forward_comm(this);
+    if (s > 0) forward(temperatures);
     double **trial = plastic->trial;
     for (int i = 0; i < nlocal; i++) {
       double q = 0.0;
       for (int c = offset[i]; c < offset[i + 1]; c++) {
         const double flow = conductance[c] * (trial[partner[c]][T] - trial[i][T]);
         q += flow;
-        if (tallied[c]) interface_heat -= h * flow;
+        if (tallied[c]) interface_heat.add(-h * flow);
       }
       change[i] = mask[i] & groupbit ? h * q / (capacity[type[i]] * volume[i]) : 0.0;
     }
@@ -300,52 +307,41 @@ void FixMPSHeat::post_force(int)
 
 int FixMPSHeat::pack_forward_comm(int n, int *list_, double *buf, int, int *)
 {
-  for (int k = 0; k < n; k++)
-    buf[k] = sending == Channel::touch ? touch_weight[list_[k]]
-                                       : plastic->trial[list_[k]][mps::plastic::temperature];
-  return n;
+  return mps_pack_channel(*sending, n, list_, buf);
 }
 
 void FixMPSHeat::unpack_forward_comm(int n, int first, double *buf)
 {
-  for (int k = 0; k < n; k++) {
-    if (sending == Channel::touch)
-      touch_weight[first + k] = buf[k];
-    else
-      plastic->trial[first + k][mps::plastic::temperature] = buf[k];
-  }
+  mps_unpack_channel(*sending, n, first, buf);
 }
 
 double FixMPSHeat::compute_scalar()
 {
   if (!pair || !plastic || capacity.empty()) return 0.0;
   const double *volume = pair->particle_volumes();
-  double e = 0.0, all = 0.0;
+  mps::ExactSum e;
   for (int i = 0; i < atom->nlocal; i++)
     if (atom->mask[i] & groupbit)
       e += capacity[atom->type[i]] * volume[i] * plastic->trial[i][mps::plastic::temperature];
-  MPI_Allreduce(&e, &all, 1, MPI_DOUBLE, MPI_SUM, world);
-  return all;
+  return mps_exact_sum(world, e);
 }
 
 double FixMPSHeat::compute_vector(int n)
 {
-  if (n == 0) {
-    double all = 0.0;
-    MPI_Allreduce(&interface_heat, &all, 1, MPI_DOUBLE, MPI_SUM, world);
-    return all;
-  }
+  if (n == 0) return mps_exact_sum(world, interface_heat);
   return substeps;
 }
 
-// global restart: version, the interface heat, the number of entries per type array, n0 and
-// lambda per type
+// global restart: version 2, the exact interface heat (its words), the number of entries per
+// type array, n0 and lambda per type
 void FixMPSHeat::write_restart(FILE *fp)
 {
-  double heat = 0.0;
-  MPI_Allreduce(&interface_heat, &heat, 1, MPI_DOUBLE, MPI_SUM, world);
+  mps::ExactSum heat;
+  mps_exact_reduce(world, interface_heat, heat);
   if (comm->me != 0) return;
-  std::vector<double> list_{1.0, heat, static_cast<double>(n0.size())};
+  std::vector<double> list_{2.0};
+  for (const int64_t w : heat.words()) list_.push_back(ubuf(static_cast<bigint>(w)).d);
+  list_.push_back(static_cast<double>(n0.size()));
   list_.insert(list_.end(), n0.begin(), n0.end());
   list_.insert(list_.end(), lambda.begin(), lambda.end());
   const int size = list_.size() * sizeof(double);
@@ -353,13 +349,23 @@ void FixMPSHeat::write_restart(FILE *fp)
   fwrite(list_.data(), sizeof(double), list_.size(), fp);
 }
 
+// the interface heat continues on rank 0 (version 1 files hold it rounded to a double)
 void FixMPSHeat::restart(char *buf)
 {
   const auto *list_ = reinterpret_cast<const double *>(buf);
-  interface_heat = comm->me == 0 ? list_[1] : 0.0;
-  const int n = static_cast<int>(list_[2]);
-  n0.assign(list_ + 3, list_ + 3 + n);
-  lambda.assign(list_ + 3 + n, list_ + 3 + 2 * n);
+  interface_heat.clear();
+  int m = 1;
+  if (list_[0] > 1.5) {
+    auto &words = interface_heat.words();
+    for (auto &w : words) w = comm->me == 0 ? static_cast<int64_t>(ubuf(list_[m]).i) : 0;
+    m += mps::ExactSum::WORDS;
+  } else {
+    if (comm->me == 0) interface_heat.add(list_[m]);
+    m++;
+  }
+  const int n = static_cast<int>(list_[m++]);
+  n0.assign(list_ + m, list_ + m + n);
+  lambda.assign(list_ + m + n, list_ + m + 2 * n);
 }
 
 double FixMPSHeat::memory_usage()

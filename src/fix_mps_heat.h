@@ -13,6 +13,10 @@ FixStyle(mps/heat,FixMPSHeat);
 
 #include "fix.h"
 
+#include "mps_channel.h"
+
+#include "kernel/math/exact_sum.h"
+
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -27,7 +31,7 @@ namespace LAMMPS_NS {
 // partners in atom-ID order, so the temperatures do not depend on the number of ranks. Global
 // scalar: the thermal energy sum rho c_p V T of the group; vector: [1] the heat conducted across
 // interfaces since the fix was defined, from lower- into higher-numbered bodies, [2] the sub-steps
-// of the last step.
+// of the last step. Both sums are exact (mps::ExactSum): the same bits on any number of ranks.
 class FixMPSHeat : public Fix {
  public:
   FixMPSHeat(class LAMMPS *, int, char **);
@@ -57,10 +61,11 @@ class FixMPSHeat : public Fix {
   std::vector<double> conductance;  // G of each partner, this step
   std::vector<char> tallied;        // the partner is of a higher-numbered body: its heat is tallied
   std::vector<double> change;       // scratch: the temperature change of a sub-step
-  double interface_heat = 0.0;      // heat across interfaces (this rank's share)
+  mps::ExactSum interface_heat;     // heat across interfaces (this rank's share)
   int substeps = 1;
   std::vector<double> touch_weight; // owned and ghost (measure_touch)
-  enum class Channel { temperature, touch } sending = Channel::temperature;
+  const MPSChannel *sending = nullptr;
+  void forward(const MPSChannel &channel);
 
   void find_partners();
   void measure_density();

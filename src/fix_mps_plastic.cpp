@@ -5,7 +5,10 @@
 #include "fix_mps_plastic.h"
 
 #include "fix_mps_reference.h"
+#include "mps_exact_sum.h"
 #include "pair_mps_elastoplastic.h"
+
+#include "kernel/material/hardening.h"
 
 #include "atom.h"
 #include "error.h"
@@ -23,8 +26,7 @@ using namespace FixConst;
 
 FixMPSPlastic::FixMPSPlastic(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), state(nullptr), trial(nullptr), last_increment(nullptr), output(nullptr),
-      initial_temperature(0.0), failure_strain(0.0), hardening(Hardening::automatic),
-      pairwise(false), fixref(nullptr)
+      initial_temperature(0.0), failure_strain(0.0), pairwise(false), fixref(nullptr)
 {
   for (int iarg = 3; iarg < narg; iarg += 2) {
     if (iarg + 1 >= narg)
@@ -43,15 +45,10 @@ FixMPSPlastic::FixMPSPlastic(LAMMPS *lmp, int narg, char **arg)
         error->all(FLERR, "fix mps/plastic failure strain must be > 0, got {}", arg[iarg + 1]);
     } else if (strcmp(arg[iarg], "hardening") == 0) {
       const std::string h = arg[iarg + 1];
-      if (h == "auto")
-        hardening = Hardening::automatic;
-      else if (h == "curve")
-        hardening = Hardening::curve;
-      else if (h == "johnson_cook")
-        hardening = Hardening::johnson_cook;
-      else
-        error->all(FLERR, "Unknown fix mps/plastic hardening '{}': use auto, curve or johnson_cook",
-                   h);
+      if (h != "auto" && !mps::Hardening::known(h))
+        error->all(FLERR, "Unknown fix mps/plastic hardening '{}': use auto, {}", h,
+                   mps::Hardening::choices());
+      hardening = h == "auto" ? std::string() : h;
     } else {
       error->all(FLERR, "Unknown fix mps/plastic keyword '{}'", arg[iarg]);
     }
@@ -103,12 +100,18 @@ void FixMPSPlastic::fill_output()
 
 void FixMPSPlastic::init()
 {
+  // the pair style, fix mps/heat and compute mps/strain all read the one plastic state
+  if (modify->get_fix_by_style("^mps/plastic$").size() > 1)
+    error->all(FLERR, "Only one fix mps/plastic may be defined (the pair style and fix mps/heat "
+                      "read one plastic state)");
   auto *pair = dynamic_cast<PairMPSElastoplastic *>(force->pair_match("mps/elastoplastic", 1));
   if (!pair) error->all(FLERR, "fix mps/plastic requires pair_style mps/elastoplastic");
   pairwise = pair->formulation() == PairMPSElastoplastic::Formulation::pairwise;
-  if (!pairwise && pair->kinematics() == mps::Kinematics::plane_stress)
-    error->all(FLERR, "fix mps/plastic: J2 plasticity of the tensor formulation is available in "
-                      "plane_strain and 3d, not plane_stress");
+  if (!pairwise && !mps::supports_plasticity(pair->kinematics()))
+    error->all(FLERR,
+               "fix mps/plastic: J2 plasticity of the tensor formulation is available in "
+               "plane_strain and 3d, not {}",
+               mps::kinematics_name(pair->kinematics()));
   fixref = dynamic_cast<FixMPSReference *>(modify->get_fix_by_id("MPS_REFERENCE"));
 
   // atoms without a temperature yet take their material's reference temperature
@@ -204,12 +207,12 @@ void FixMPSPlastic::end_of_step()
   fill_output();
 }
 
+// the plastic work of all particles, summed exactly: the same bits on any number of ranks
 double FixMPSPlastic::compute_scalar()
 {
-  double w = 0.0, all = 0.0;
+  mps::ExactSum w;
   for (int i = 0; i < atom->nlocal; i++) w += trial[i][mps::plastic::work];
-  MPI_Allreduce(&w, &all, 1, MPI_DOUBLE, MPI_SUM, world);
-  return all;
+  return mps_exact_sum(world, w);
 }
 
 double FixMPSPlastic::memory_usage()

@@ -13,7 +13,7 @@ FixStyle(mps/plastic,FixMPSPlastic);
 
 #include "fix.h"
 
-#include "kernel/plastic_state.h"
+#include "kernel/material/plastic_state.h"
 
 #include <string>
 #include <vector>
@@ -63,7 +63,8 @@ class FixMPSPlastic : public Fix {
   double initial_temperature; // <= 0: each material's reference temperature
   std::string temperature_variable; // temperature v_name: the initial temperature per atom
   double failure_strain;            // > 0: particles reaching this plastic strain are detached
-  enum class Hardening { automatic, curve, johnson_cook } hardening;
+  // the hardening law of every material (a name of mps::Hardening); empty: each material's own
+  std::string hardening;
 
  private:
   bool pairwise;

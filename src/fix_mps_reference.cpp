@@ -20,7 +20,7 @@ using namespace LAMMPS_NS;
 FixMPSReference::FixMPSReference(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), built(false), maxpartner(1), npartner(nullptr), partner(nullptr),
       x0(nullptr), nbroken(0), npairvalues(0), pairvalues(nullptr), fref(nullptr), reach(0.0),
-      reach_wanted(0.0)
+      step_factor(-1.0), step_key(0), reach_wanted(0.0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix MPS_REFERENCE command: it is internal");
   restart_global = 1;
@@ -281,17 +281,26 @@ void FixMPSReference::pre_exchange()
   if (neighbor->style) neighbor->setup_bins();
 }
 
+void FixMPSReference::post_run()
+{
+  if (at_end_of_run) at_end_of_run();
+}
+
 void FixMPSReference::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  // list[0] is the layout version: 2 appends the grown reach, 3 the free-flight table
+  // list[0] is the layout version: 2 appends the grown reach, 3 the free-flight table, 4 the
+  // reach growth not yet applied and the step factor with its key (after the table)
   std::vector<double> list = {
-      3.0,     built ? 1.0 : 0.0,   (double)maxpartner, prd0[0], prd0[1],
+      4.0,     built ? 1.0 : 0.0,   (double)maxpartner, prd0[0], prd0[1],
       prd0[2], (double)npairvalues, fref ? 1.0 : 0.0,   reach,   (double)flight_state.size()};
   for (size_t k = 0; k < flight_state.size(); k++) {
     list.push_back(flight_state[k]);
     for (int a = 0; a < 3; a++) list.push_back(flight_velocity[3 * k + a]);
   }
+  list.push_back(reach_wanted);
+  list.push_back(step_factor);
+  list.push_back(ubuf(static_cast<bigint>(step_key)).d);
   int size = static_cast<int>(list.size() * sizeof(double));
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(list.data(), sizeof(double), list.size(), fp);
@@ -313,6 +322,12 @@ void FixMPSReference::restart(char *buf)
   for (size_t k = 0; k < n; k++) {
     flight_state[k] = static_cast<unsigned char>(list[10 + 4 * k]);
     for (int a = 0; a < 3; a++) flight_velocity[3 * k + a] = list[11 + 4 * k + a];
+  }
+  if (list[0] > 3.5) {
+    const double *tail = list + 10 + 4 * n;
+    reach_wanted = tail[0]; // applied at the setup of the run (setup_pre_exchange)
+    step_factor = tail[1];
+    step_key = static_cast<uint64_t>(ubuf(tail[2]).i);
   }
 }
 

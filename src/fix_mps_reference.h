@@ -13,6 +13,8 @@ FixStyle(MPS_REFERENCE,FixMPSReference);
 
 #include "fix.h"
 
+#include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -28,6 +30,7 @@ class FixMPSReference : public Fix {
   int setmask() override;
   void pre_exchange() override;
   void setup_pre_exchange() override { pre_exchange(); }
+  void post_run() override;
   double memory_usage() override;
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
@@ -61,6 +64,8 @@ class FixMPSReference : public Fix {
   // Grow the reach of the families (and the ghost cutoff, reach + skin) to r at the next
   // neighbour-list rebuild, which is forced at the next step (collective: same r on all ranks)
   void grow_reach(double r);
+  // the reach with a growth not yet applied (what the ghosts of the next run must cover)
+  double reach_with_pending() const { return reach > reach_wanted ? reach : reach_wanted; }
   // Keep fref, the deformation of each atom's reference configuration from the initial one
   // (identity until the families are rebuilt on the current configuration).
   void enable_fref();
@@ -82,6 +87,12 @@ class FixMPSReference : public Fix {
   // an asleep body (3 per key). Global, the same on every rank.
   std::vector<unsigned char> flight_state;
   std::vector<double> flight_velocity;
+  // the pair style's measured step factor (MPSStepEstimator, -1: none yet) and the key of the
+  // settings and materials it was measured for
+  double step_factor;
+  uint64_t step_key;
+  // what the pair style checks when a run ends (an error its last force evaluation found)
+  std::function<void()> at_end_of_run;
 
  private:
   void set_maxpartner(int);

@@ -12,11 +12,17 @@
 
 using namespace LAMMPS_NS;
 
+// in tagint (64 bits with LAMMPS_BIGBIG): the lowest ID, then the lowest rank that offered it
 MPSLowest LAMMPS_NS::mps_lowest_tag(LAMMPS *lmp, tagint tag)
 {
-  int mine[2] = {tag > 0 ? static_cast<int>(tag) : INT_MAX, lmp->comm->me}, first[2];
-  MPI_Allreduce(mine, first, 1, MPI_2INT, MPI_MINLOC, lmp->world);
-  return {first[0] == INT_MAX ? 0 : static_cast<tagint>(first[0]), first[1]};
+  const tagint mine = tag > 0 ? tag : MAXTAGINT;
+  tagint lowest = 0;
+  MPI_Allreduce(&mine, &lowest, 1, MPI_LMP_TAGINT, MPI_MIN, lmp->world);
+  if (lowest == MAXTAGINT) return {0, 0};
+  const int me = mine == lowest ? lmp->comm->me : INT_MAX;
+  int rank = 0;
+  MPI_Allreduce(&me, &rank, 1, MPI_INT, MPI_MIN, lmp->world);
+  return {lowest, rank};
 }
 
 void LAMMPS_NS::mps_collective_error(LAMMPS *lmp, tagint bad_tag, const std::string &message)

@@ -7,8 +7,7 @@
 #include "mps_bodies.h"
 #include "mps_partner_order.h"
 
-#include "kernel/plastic_state.h"
-#include "kernel/virial.h"
+#include "kernel/material/plastic_state.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -47,10 +46,11 @@ void MPSContact::allocate(int n)
   }
 }
 
-// pair_coeff I J contact [range f] [stiffness c] [damping zeta] [friction mu] [slip v]
-//                        [adhesion strength|tensile [criterion]] [bond_range f]
-// criterion: instability (the default), strain eps, temperature theta, or a bare number (the
-// bonding strain: the form before 18 Dec 2026)
+// pair_coeff I J contact [normal law] [range f] [stiffness c] [damping zeta] [friction mu]
+//                        [slip v] [adhesion strength|tensile [criterion]] [bond_range f]
+// law: a name of mps::NormalLaws (penalty, the default); criterion: a name of
+// mps::BondingCriteria with its number if it takes one (instability, the default), or a bare
+// number (the bonding plastic strain)
 void MPSContact::parse(int ilo, int ihi, int jlo, int jhi, int narg, char **arg, int **setflag)
 {
   Settings c;
@@ -62,7 +62,15 @@ void MPSContact::parse(int ilo, int ihi, int jlo, int jhi, int narg, char **arg,
         error->all(FLERR, "pair_coeff contact keyword '{}' needs {}", key, what);
       return utils::numeric(FLERR, arg[++iarg], false, lmp);
     };
-    if (key == "range") {
+    if (key == "normal") {
+      if (iarg + 1 >= narg)
+        error->all(FLERR, "pair_coeff contact keyword 'normal' needs a law: {}",
+                   mps::NormalLaws::choices());
+      c.normal = mps::NormalLaws::index(arg[++iarg]);
+      if (c.normal < 0)
+        error->all(FLERR, "Unknown pair_coeff contact normal law '{}': use {}", arg[iarg],
+                   mps::NormalLaws::choices());
+    } else if (key == "range") {
       c.range = value("a value");
       if (c.range <= 0.0) error->all(FLERR, "pair_coeff contact range must be > 0");
     } else if (key == "stiffness") {
@@ -102,37 +110,40 @@ void MPSContact::parse(int ilo, int ihi, int jlo, int jhi, int narg, char **arg,
     }
 }
 
-// The bonding criterion after 'adhesion strength': a keyword, a bare number (the strain), or
-// nothing (instability).
+// The bonding criterion after 'adhesion strength': a name of mps::BondingCriteria with its
+// number if it takes one, a bare number (the bonding plastic strain), or nothing (the first of
+// the table, instability).
 void MPSContact::parse_criterion(Settings &c, int &iarg, int narg, char **arg)
 {
-  using Criterion = Settings::Criterion;
   if (iarg + 1 >= narg) return;
   const std::string next = arg[iarg + 1];
-  auto number = [&](const char *what) {
-    if (iarg + 2 >= narg)
-      error->all(FLERR, "pair_coeff contact adhesion criterion {} needs {}", next, what);
-    iarg += 2;
-    return utils::numeric(FLERR, arg[iarg], false, lmp);
-  };
-  if (next == "instability") {
-    c.criterion = Criterion::instability;
-    iarg++;
-  } else if (next == "strain") {
-    c.criterion = Criterion::strain;
-    c.strain = number("a plastic strain");
-    if (c.strain < 0.0) error->all(FLERR, "pair_coeff contact adhesion strain must be >= 0");
-  } else if (next == "temperature") {
-    c.criterion = Criterion::temperature;
-    c.homologous = number("a homologous temperature");
-    if (c.homologous <= 0.0 || c.homologous > 1.0)
-      error->all(FLERR, "pair_coeff contact adhesion temperature must lie in (0, 1], got {}",
-                 c.homologous);
-  } else if (utils::is_double(next)) {
-    c.criterion = Criterion::strain;
-    c.strain = utils::numeric(FLERR, arg[++iarg], false, lmp);
-    if (c.strain < 0.0) error->all(FLERR, "pair_coeff contact adhesion strain must be >= 0");
+  if (utils::is_double(next)) {
+    c.criterion = mps::BondingCriteria::index(mps::StrainCriterion::name);
+    next_criterion_number(c, iarg, narg, arg, mps::StrainCriterion::name);
+    return;
   }
+  const int k = mps::BondingCriteria::index(next);
+  if (k < 0) return; // another contact keyword
+  c.criterion = k;
+  iarg++;
+  mps::BondingCriteria::with_index(k, [&](auto criterion) {
+    using C = typename decltype(criterion)::type;
+    if constexpr (C::nargs == 1) {
+      if (iarg + 1 >= narg)
+        error->all(FLERR, "pair_coeff contact adhesion criterion {} needs {}", next, C::argument);
+      next_criterion_number(c, iarg, narg, arg, next);
+    }
+  });
+}
+
+// the criterion's number at arg[iarg + 1], checked by the criterion
+void MPSContact::next_criterion_number(Settings &c, int &iarg, int, char **arg,
+                                       const std::string &name)
+{
+  c.criterion_arg = utils::numeric(FLERR, arg[++iarg], false, lmp);
+  const std::string problem = mps::BondingCriteria::with_index(
+      c.criterion, [&](auto t) { return decltype(t)::type::check(c.criterion_arg); });
+  if (!problem.empty()) error->all(FLERR, "pair_coeff contact adhesion {} {}", name, problem);
 }
 
 bool MPSContact::init(const MPSBodies &b)
@@ -140,6 +151,8 @@ bool MPSContact::init(const MPSBodies &b)
   bodies = &b;
   bool any = false;
   needs_velocity = adhesion = false;
+  column_first = 0;
+  column_last = -1;
   for (int i = 1; i <= ntypes; i++)
     for (int j = b.molecule() ? i : i + 1; j <= ntypes; j++) {
       if (!b.may_differ(i, j)) continue;
@@ -153,7 +166,13 @@ bool MPSContact::init(const MPSBodies &b)
                    i, j);
       any = true;
       if (c.zeta > 0.0 || c.friction > 0.0) needs_velocity = true;
-      if (c.strength > 0.0) adhesion = true;
+      if (c.strength <= 0.0) continue;
+      adhesion = true;
+      // the columns of the plastic state the ghosts need for this criterion
+      const int col = mps::BondingCriteria::with_index(
+          c.criterion, [](auto t) { return decltype(t)::type::column; });
+      column_first = column_last < column_first ? col : std::min(column_first, col);
+      column_last = std::max(column_last, col);
     }
   return any;
 }
@@ -183,38 +202,30 @@ double MPSContact::resolve(int i, int j, const mps::Material &mi, const mps::Mat
   }
   c.bond_force = strength * std::pow(l0, dim - 1);
   c.bond_range = cs.bond_range * l0;
+  c.normal = cs.normal;
   std::string rule;
-  using Criterion = Settings::Criterion;
-  if (cs.criterion == Criterion::strain) {
-    c.bond_column = mps::plastic::alpha;
-    c.bond_threshold = cs.strain;
-    rule = fmt::format("at plastic strain {:.6g}", cs.strain);
-  } else if (cs.criterion == Criterion::temperature) {
-    for (const auto *m : {&mi, &mj})
-      if (m->melting_temperature <= m->reference_temperature)
-        error->all(FLERR,
-                   "pair_coeff {} {} contact adhesion temperature: material {} needs a "
-                   "melting_temperature above its reference_temperature",
-                   i, j, m->name);
-    auto at = [&](const mps::Material &m) {
-      return m.reference_temperature +
-             cs.homologous * (m.melting_temperature - m.reference_temperature);
-    };
-    c.bond_column = mps::plastic::temperature;
-    c.bond_threshold = std::min(at(mi), at(mj));
-    rule =
-        fmt::format("at temperature {:.6g} K (homologous {:.6g})", c.bond_threshold, cs.homologous);
-  } else {
-    c.bond_column = mps::plastic::instability;
-    c.bond_threshold = 1.0;
-    rule = "at adiabatic shear instability";
-  }
+  mps::BondingCriteria::with_index(cs.criterion, [&](auto criterion) {
+    using C = typename decltype(criterion)::type;
+    if (cs.strength <= 0.0) return;
+    for (const auto *m : {&mi, &mj}) {
+      const std::string problem = C::check_material(*m);
+      if (!problem.empty())
+        error->all(FLERR, "pair_coeff {} {} contact adhesion {}: material {} {}", i, j, C::name,
+                   m->name, problem);
+    }
+    c.bond_column = C::column;
+    c.bond_threshold = C::threshold(cs.criterion_arg, mi, mj);
+    rule = C::describe(cs.criterion_arg, c.bond_threshold);
+  });
   law[i][j] = law[j][i] = c;
   if (comm->me == 0)
     utils::logmesg(lmp,
-                   "pair mps/elastoplastic contact {} {}: distance {:.6g} stiffness {:.6g} damping "
-                   "{:.6g} friction {:.6g} (slip {:.6g}) adhesion {}\n",
-                   i, j, c.distance, c.stiffness, c.damping, c.friction, c.slip_speed,
+                   "pair mps/elastoplastic contact {} {}: {}distance {:.6g} stiffness {:.6g} "
+                   "damping {:.6g} friction {:.6g} (slip {:.6g}) adhesion {}\n",
+                   i, j,
+                   c.normal == 0 ? std::string()
+                                 : fmt::format("normal {}, ", mps::NormalLaws::names()[c.normal]),
+                   c.distance, c.stiffness, c.damping, c.friction, c.slip_speed,
                    c.bond_force > 0.0 ? fmt::format("strength {:.6g} Pa {}, range {:.6g}", strength,
                                                     rule, c.bond_range)
                                       : std::string("off"));
@@ -223,7 +234,7 @@ double MPSContact::resolve(int i, int j, const mps::Material &mi, const mps::Mat
 
 void MPSContact::refresh(NeighList *list)
 {
-  mps_partners_by_id(list, atom->tag, atom->nlocal, offset, partner);
+  mps_partners_by_id(list, atom->tag, atom->x, atom->nlocal, offset, partner);
   if (!bodies->molecule()) return; // by type the list holds no pair of one body
   int m = 0;
   for (int i = 0; i < atom->nlocal; i++) {
@@ -237,7 +248,7 @@ void MPSContact::refresh(NeighList *list)
 }
 
 template <int D, bool EFLAG, bool VFLAG>
-tagint MPSContact::compute(const double *const *interface_state, const Tally &t,
+tagint MPSContact::compute(const double *const *interface_state, const MPSTally &t, Counts &counts,
                            std::string &message) const
 {
   const int nlocal = atom->nlocal;
@@ -271,27 +282,25 @@ tagint MPSContact::compute(const double *const *interface_state, const Tally &t,
       }
       const double indicator = interface_state ? criterion_value(interface_state, lw, i, j) : 0.0;
       // each pair is seen from both ends: count halves
-      if (r < lw.distance) *t.touching += 0.5;
-      if (mps::bonded(lw, indicator)) *t.bonded += 0.5;
+      if (r < lw.distance) counts.touching += 0.5;
+      if (mps::bonded(lw, indicator)) counts.bonded += 0.5;
       double fij[D], e;
       mps::contact_force<D>(lw, dx, dv, r, indicator, fij, e);
       for (int a = 0; a < D; a++) fi[a] += fij[a];
-      if constexpr (EFLAG) {
-        if (t.eflag_global) *t.energy += 0.5 * e;
-        if (t.eflag_atom) t.eatom[i] += 0.5 * e;
-      }
-      if constexpr (VFLAG) {
-        double w[6];
-        mps::half_pair_virial<D>(dx, fij, w);
-        if (t.vflag_global)
-          for (int n = 0; n < 6; n++) t.virial[n] += w[n];
-        if (t.vflag_atom)
-          for (int n = 0; n < 6; n++) t.vatom[i][n] += w[n];
-      }
+      if constexpr (EFLAG) t.particle_energy(i, 0.5 * e);
+      if constexpr (VFLAG) t.pair_virial<D>(i, dx, fij);
     }
     for (int a = 0; a < D; a++) f[i][a] += fi[a];
   }
   return bad;
+}
+
+bool MPSContact::needs_thermal_softening(int i, int j) const
+{
+  const auto &c = table[i][j];
+  return c.strength > 0.0 && mps::BondingCriteria::with_index(c.criterion, [](auto t) {
+           return decltype(t)::type::needs_thermal_softening;
+         });
 }
 
 bool MPSContact::bonded(const double *const *interface_state, int i, int j) const
@@ -350,7 +359,7 @@ void MPSContact::count_pairs(const double *const *interface_state, int i, int &t
 
 // the loops the pair style runs: one per dimension and tally combination
 #define MPS_CONTACT_INSTANCE(D, E, V)                                                              \
-  template tagint MPSContact::compute<D, E, V>(const double *const *, const Tally &,               \
+  template tagint MPSContact::compute<D, E, V>(const double *const *, const MPSTally &, Counts &,  \
                                                std::string &) const;
 MPS_CONTACT_INSTANCE(2, false, false)
 MPS_CONTACT_INSTANCE(2, false, true)

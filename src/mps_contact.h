@@ -7,8 +7,11 @@
 
 #include "pointers.h"
 
-#include "kernel/contact.h"
-#include "kernel/material_file.h"
+#include "mps_tally.h"
+
+#include "kernel/interaction/bonding.h"
+#include "kernel/interaction/contact.h"
+#include "kernel/material/material_file.h"
 
 #include <string>
 #include <vector>
@@ -24,28 +27,23 @@ class MPSContact : protected Pointers {
   // pair_coeff I J contact keywords
   struct Settings {
     bool set = false;
-    double range = 1.0;     // contact distance / mean spacing
-    double stiffness = 1.0; // k_n / (E* l0^(d-2)), E* the harmonic mean of the moduli
-    double zeta = 0.0;      // normal damping ratio
-    double friction = 0.0;  // Coulomb coefficient
-    double slip = 1.0;      // m/s
-    double strength = 0.0;  // cohesive strength (Pa), 0: no adhesion
-    bool tensile = false;   // strength: the smaller tensile strength of the two materials
-    enum class Criterion { instability, strain, temperature } criterion = Criterion::instability;
-    double strain = 0.5;     // criterion strain: the bonding plastic strain
-    double homologous = 0.5; // criterion temperature: (T - T_ref) / (T_m - T_ref) to bond
-    double bond_range = 0.5; // cohesive range / mean spacing
+    int normal = 0;             // the normal law (mps::NormalLaws; keyword normal)
+    double range = 1.0;         // contact distance / mean spacing
+    double stiffness = 1.0;     // k_n / (E* l0^(d-2)), E* the harmonic mean of the moduli
+    double zeta = 0.0;          // normal damping ratio
+    double friction = 0.0;      // Coulomb coefficient
+    double slip = 1.0;          // m/s
+    double strength = 0.0;      // cohesive strength (Pa), 0: no adhesion
+    bool tensile = false;       // strength: the smaller tensile strength of the two materials
+    int criterion = 0;          // the bonding criterion (mps::BondingCriteria), instability
+    double criterion_arg = 0.0; // its number, if it takes one
+    double bond_range = 0.5;    // cohesive range / mean spacing
   };
 
-  // Where the force loop tallies: the pair style's accumulators and flags.
-  struct Tally {
-    int eflag_global, eflag_atom, vflag_global, vflag_atom;
-    double *energy;   // eng_vdwl
-    double *eatom;    // per-atom energy
-    double *virial;   // [6]
-    double **vatom;   // per-atom virial
-    double *touching; // pairs closer than the contact distance (each counted once)
-    double *bonded;   // pairs bonded by adhesion
+  // the pairs the force loop saw, each counted once
+  struct Counts {
+    double touching = 0.0; // closer than the contact distance
+    double bonded = 0.0;   // bonded by adhesion
   };
 
   explicit MPSContact(class LAMMPS *);
@@ -69,9 +67,17 @@ class MPSContact : protected Pointers {
   // plastic state rows (mps::plastic) the bonding criteria read. Returns the lowest atom ID of a
   // pair whose particles coincide (0: none), with the message for it.
   template <int D, bool EFLAG, bool VFLAG>
-  tagint compute(const double *const *interface_state, const Tally &t, std::string &message) const;
-  // The columns of the plastic state the criteria read: first and count (forwarded to ghosts)
-  static constexpr int criterion_first = 6, criterion_count = 4;
+  tagint compute(const double *const *interface_state, const MPSTally &t, Counts &counts,
+                 std::string &message) const;
+  // The columns of the plastic state the criteria of the run read (forwarded to the ghosts):
+  // the first and how many, from the criteria's own columns (set by init_one)
+  int criterion_first() const { return column_first; }
+  int criterion_count() const
+  {
+    return column_last >= column_first ? column_last - column_first + 1 : 0;
+  }
+  // whether pair_coeff I J's criterion needs a law with thermal softening (instability)
+  bool needs_thermal_softening(int i, int j) const;
   // whether the pair of local atoms i and j (different bodies) is bonded, from their state rows
   bool bonded(const double *const *interface_state, int i, int j) const;
   // A body just created must not overlap another: the lowest ID of a newborn owned atom (born)
@@ -93,7 +99,9 @@ class MPSContact : protected Pointers {
   mps::ContactLaw **law = nullptr;
   const class MPSBodies *bodies = nullptr;
   std::vector<int> offset, partner; // partners of owned atom i: offset[i] .. [i+1]
+  int column_first = 0, column_last = -1;
   void parse_criterion(Settings &c, int &iarg, int narg, char **arg);
+  void next_criterion_number(Settings &c, int &iarg, int narg, char **arg, const std::string &name);
   // the larger of the two particles' values in the criterion's column of the plastic state
   static double criterion_value(const double *const *state, const mps::ContactLaw &lw, int i, int j)
   {

@@ -10,8 +10,7 @@
 #include "mps_collective.h"
 #include "mps_formulation.h"
 
-#include "kernel/cell_search.h"
-#include "kernel/stable_step.h"
+#include "kernel/discretisation/stable_step.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -35,11 +34,11 @@ MPSFamilies::MPSFamilies(LAMMPS *lmp, MPSForwarder *c) : Pointers(lmp), courier(
 MPSFamilies::~MPSFamilies()
 {
   memory->destroy(offset);
-  memory->destroy(frozen);
+  memory->destroy(frozen_flags);
   memory->destroy(partner);
   memory->destroy(weight);
   memory->destroy(length);
-  memory->destroy(volume);
+  memory->destroy(volumes);
   memory->destroy(detach);
 }
 
@@ -49,7 +48,6 @@ void MPSFamilies::init(const Config &config, FixMPSReference *fixref, const FixM
   ref = fixref;
   plastic = pl;
   stamp = -1;
-  coefficients_kept = false;
   capacity = 0; // |X| may be kept now, or no longer
 }
 
@@ -63,9 +61,9 @@ void MPSFamilies::grow(int nmax)
 {
   if (nmax <= nmax_atom) return;
   nmax_atom = nmax;
-  memory->destroy(volume);
+  memory->destroy(volumes);
   memory->destroy(detach);
-  memory->create(volume, nmax_atom, "pair:volume");
+  memory->create(volumes, nmax_atom, "pair:volume");
   memory->create(detach, nmax_atom, "pair:detach");
   stamp = -1;
 }
@@ -187,16 +185,12 @@ bool MPSFamilies::stale() const
   return stamp < 0 || neighbor->ago == 0 || nmax_offset < atom->nlocal + 1;
 }
 
-// With a failure strain, a bonded particle that reached it is detached at the next step, not at
-// the next neighbour-list rebuild (one reduction per step, paid only with the keyword).
-bool MPSFamilies::failure_pending() const
+// With a failure strain, a bonded particle that reached it in its trial state is detached at the
+// next step (its committed state then), not at the next neighbour-list rebuild.
+bool MPSFamilies::failing(int i) const
 {
-  if (!plastic || plastic->failure_strain <= 0.0) return false;
-  int mine = 0, all = 0;
-  for (int i = 0; i < atom->nlocal && !mine; i++)
-    mine = !empty(i) && plastic->state[i][mps::plastic::alpha] >= plastic->failure_strain;
-  MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MAX, world);
-  return all > 0;
+  return plastic && plastic->failure_strain > 0.0 && !empty(i) &&
+         plastic->trial[i][mps::plastic::alpha] >= plastic->failure_strain;
 }
 
 // Map partner IDs to local indices (closest image), drop bonds longer than break * re, and
@@ -215,8 +209,8 @@ void MPSFamilies::refresh(MPSFormulation &formulation)
     nmax_offset = atom->nmax + 1;
     memory->destroy(offset);
     memory->create(offset, nmax_offset, "pair:cache_offset");
-    memory->destroy(frozen);
-    memory->create(frozen, nmax_offset, "pair:frozen");
+    memory->destroy(frozen_flags);
+    memory->create(frozen_flags, nmax_offset, "pair:frozen");
   }
   int total = 0;
   for (int i = 0; i < nlocal; i++) total += ref->npartner[i];
@@ -231,7 +225,7 @@ void MPSFamilies::refresh(MPSFormulation &formulation)
   }
   for (int i = 0; i < nall; i++) {
     const double m = atom->rmass ? atom->rmass[i] : atom->mass[type[i]];
-    volume[i] = m / (*cfg.materials)[cfg.type_material[type[i]]].density;
+    volumes[i] = m / (*cfg.materials)[cfg.type_material[type[i]]].density;
   }
 
   // which particles had bonds before this refresh: those left with none are newly detached
@@ -257,10 +251,11 @@ void MPSFamilies::refresh(MPSFormulation &formulation)
   }
   fresh = false;
   stamp = 1;
-  if (cfg.update > 0.0) {
+  refreshes++;
+  if (cfg.updating) {
     bigint all = 0;
     MPI_Allreduce(&overstretched, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-    update_requested = all > 0;
+    outgrown_bonds = all > 0;
   }
   bigint newly_detached = 0, all_detached = 0;
   tagint first_detached = 0;
@@ -283,15 +278,14 @@ void MPSFamilies::refresh(MPSFormulation &formulation)
 // this local order: the coefficients kept from the last step may be reused from the next one.
 void MPSFamilies::mark_frozen()
 {
-  coefficients_kept = false;
   const int *mask = atom->mask;
   const int bit = cfg.fixed_groupbit;
   for (int i = 0; i < atom->nlocal; i++) {
-    frozen[i] = 0;
+    frozen_flags[i] = 0;
     if (!(mask[i] & bit)) continue;
-    frozen[i] = 2;
+    frozen_flags[i] = 2;
     for (int c = offset[i]; c < offset[i + 1]; c++)
-      if (!(mask[partner[c]] & bit)) frozen[i] = 1;
+      if (!(mask[partner[c]] & bit)) frozen_flags[i] = 1;
   }
 }
 
@@ -319,11 +313,11 @@ void MPSFamilies::map()
           crossing = atom->tag[i], crossing_partner = atom->tag[j];
         const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
         const double rb =
-            cfg.update > 0.0 ? reach_now : cfg.break_factor * cfg.re_pair[type[i]][type[j]];
+            cfg.updating ? reach_now : cfg.break_factor * cfg.re_pair[type[i]][type[j]];
         keep = dx * dx + dy * dy + dz * dz <= rb * rb;
         // with an updated reference a bond that outgrew the reach calls for new families at
         // once; it is still a ghost (it grew by less than the skin since the last map)
-        if (!keep && cfg.update > 0.0) keep = ++overstretched > 0;
+        if (!keep && cfg.updating) keep = ++overstretched > 0;
       }
       if (!keep) {
         ref->drop_partner(i, k--);
@@ -356,7 +350,7 @@ int MPSFamilies::geometry(MPSFormulation &formulation)
   const double failure = plastic ? plastic->failure_strain : 0.0;
   tagint renumbered = 0, renumbered_partner = 0;
   double renumbered_distance = 0.0;
-  if (ref->fref) invert_fref();
+  if (ref->fref) prepare_metric();
   with_positions([&](auto pos) {
     for (int i = 0; i < nlocal; i++)
       for (int c = offset[i]; c < offset[i + 1]; c++) {
@@ -443,88 +437,13 @@ void MPSFamilies::warn_detached(bigint count, tagint first, const double *at)
                    count > 1 ? "their" : "its");
 }
 
-// Move the reference configuration to the current one (updated Lagrangian): fref takes the
-// material deformation gradient just computed, and the families are rebuilt from the particles
-// of the same body now within re in the initial metric, with their reference positions,
-// weights and shape tensors. Detached particles stay detached: they take no part in the new
-// families.
-void MPSFamilies::update_reference(const double *const *defgrad, MPSFormulation &formulation)
+// The owned and ghost atoms without bonds, flagged in the detach channel: a family search of a
+// reference update takes no detached particle.
+const double *MPSFamilies::flag_unbonded()
 {
-  const int nlocal = atom->nlocal;
-  for (int i = 0; i < nlocal; i++) {
-    const bool bonded = !empty(i);
-    if (bonded) memcpy(ref->fref[i], defgrad[i], 9 * sizeof(double));
-    detach[i] = bonded ? 0.0 : 1.0;
-  }
+  for (int i = 0; i < atom->nlocal; i++) detach[i] = empty(i) ? 1.0 : 0.0;
   courier->forward(detach_channel());
-  comm->forward_comm(ref);
-  invert_fref();
-  std::vector<int> offsets;
-  std::vector<tagint> ids;
-  material_families(offsets, ids);
-  ref->build(offsets, ids);
-  refresh(formulation);
-  grow_reach_with_stretch();
-}
-
-// The families of an update: j joins i when either end, pulled back to the initial
-// configuration by its own fref, finds the other within re (the smaller of the two distances:
-// each end's view of the pair, so that a particle stretched along a direction keeps its
-// partners along it). In the current configuration a family is an ellipsoid as long as the
-// stretch times re, so each particle searches as far as its own largest stretch needs, but no
-// further than the reach, within which every partner is an owned atom or a ghost on every
-// domain decomposition. Owned and ghost atoms both search: a ghost stretched towards an owned
-// atom finds it.
-void MPSFamilies::material_families(std::vector<int> &offsets, std::vector<tagint> &ids)
-{
-  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
-  const int *type = atom->type;
-  const tagint *tag = atom->tag;
-  const double reach_now = reach();
-  std::vector<double> rho(nall, 0.0);
-  for (int a = 0; a < nall; a++) {
-    if (!fref_invertible[a] || detach[a] > 0.5) continue;
-    rho[a] = MIN(reach_now, (1.0 + 1e-9) * mps::largest_stretch(ref->fref[a]) * cfg.re_max);
-  }
-  std::vector<std::pair<int, tagint>> bonds;
-  mps::search_within(nall, atom->x, rho.data(), cfg.re_max, [&](int a, int b, const double *dx) {
-    if ((a >= nlocal && b >= nlocal) || tag[a] == tag[b] || detach[b] > 0.5) return;
-    if (!cfg.bodies->same(a, b)) return;
-    if (pulled_back(a, dx) >= cfg.re_pair[type[a]][type[b]]) return;
-    if (a < nlocal) bonds.emplace_back(a, tag[b]);
-    if (b < nlocal) bonds.emplace_back(b, tag[a]);
-  });
-  offsets.assign(nlocal + 1, 0);
-  for (const auto &bond : bonds) offsets[bond.first + 1]++;
-  for (int i = 0; i < nlocal; i++) offsets[i + 1] += offsets[i];
-  ids.resize(bonds.size());
-  std::vector<int> fill(offsets.begin(), offsets.end() - 1);
-  for (const auto &bond : bonds) ids[fill[bond.first]++] = bond.second;
-}
-
-// After an update: a family reaches as far as the largest stretch since the start times re,
-// and before the next update the stretch can grow by about the update threshold. When that
-// comes near the reach, the reach (and the ghost cutoff) grows at the next step, with room to
-// spare, up to four times break * re, beyond which bonds break at the reach as in a total-
-// Lagrangian run (collective).
-void MPSFamilies::grow_reach_with_stretch()
-{
-  double stretch = 0.0, all = 0.0;
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!empty(i)) stretch = MAX(stretch, mps::largest_stretch(ref->fref[i]));
-  }
-  MPI_Allreduce(&stretch, &all, 1, MPI_DOUBLE, MPI_MAX, world);
-  const double now = reach(), ceiling = 4.0 * cfg.break_factor * cfg.re_max;
-  const double needed = all * cfg.re_max * (1.0 + cfg.update);
-  if (needed <= now || now >= ceiling) return;
-  const double grown = MIN(ceiling, 1.25 * needed);
-  ref->grow_reach(grown);
-  if (comm->me == 0)
-    utils::logmesg(lmp,
-                   "pair mps/elastoplastic: the largest stretch since the start is {:.4g}: the "
-                   "families' reach grows from {:.4g} to {:.4g} re at the next step (ghost cutoff "
-                   "{:.6g})\n",
-                   all, now / cfg.re_max, grown / cfg.re_max, grown + neighbor->skin);
+  return detach;
 }
 
 double MPSFamilies::reach() const
@@ -583,9 +502,9 @@ bool MPSFamilies::joins(int i, int j) const
   return dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2] < re * re;
 }
 
-// fref^-1 of the owned and ghost atoms, for the pulled-back distances of a family refresh
-// (each atom's is needed once per partner).
-void MPSFamilies::invert_fref()
+// fref^-1 of the owned and ghost atoms, for the pulled-back distances of a family refresh or
+// search (each atom's is needed once per partner).
+void MPSFamilies::prepare_metric()
 {
   const int nall = atom->nlocal + atom->nghost;
   fref_inverse.resize(nall);

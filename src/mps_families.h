@@ -9,10 +9,10 @@
 
 #include "mps_channel.h"
 
-#include "kernel/family_loops.h"
-#include "kernel/material_file.h"
-#include "kernel/small_matrix.h"
-#include "kernel/weight.h"
+#include "kernel/discretisation/family_loops.h"
+#include "kernel/material/material_file.h"
+#include "kernel/math/small_matrix.h"
+#include "kernel/discretisation/weight.h"
 
 #include <vector>
 
@@ -25,11 +25,11 @@ class MPSFormulation;
 
 // The families of pair_style mps/elastoplastic in local indices, a part of the pair style.
 // FixMPSReference keeps the families by atom ID with their reference positions; this part
-// builds them at the first setup, maps them to local indices (closest image) at every
-// neighbour-list rebuild with their weights, drops bonds stretched beyond break * re, detaches
-// particles that can no longer carry stress, and moves the reference to the current
-// configuration (keyword update), rebuilding the families in the material metric with a reach
-// that follows the stretch. Owns the per-atom volume and the fixed-group flags.
+// builds them at the first setup (and for the atoms created since), maps them to local indices
+// (closest image) at every neighbour-list rebuild with their weights, drops bonds stretched
+// beyond the reach, and detaches particles that can no longer carry stress (a degenerate
+// family, the failure strain, erosion). Owns the per-atom volume, the fixed-group flags and the
+// initial metric of the weights once the reference has moved (MPSReferenceUpdate moves it).
 class MPSFamilies : protected Pointers {
  public:
   struct Config {
@@ -43,7 +43,7 @@ class MPSFamilies : protected Pointers {
     int fixed_groupbit; // particles held fixed (0: none)
     bool bond_lengths;  // keep |X_ij| per bond (pairwise formulation)
     double re_max;      // the largest family radius within a body
-    double update;      // pair_style keyword update (0: total Lagrangian)
+    bool updating;      // the reference moves (pair_style keyword update)
   };
 
   MPSFamilies(LAMMPS *lmp, MPSForwarder *courier);
@@ -63,19 +63,31 @@ class MPSFamilies : protected Pointers {
   const std::vector<char> &born() const { return born_flags; }
   // whether the local indices must be mapped again (a neighbour-list rebuild, new atoms)
   bool stale() const;
-  // with a failure strain: a bonded particle reached it (collective)
-  bool failure_pending() const;
   // map to local indices, weights, formulation geometry, detachment, fixed-group flags
   void refresh(MPSFormulation &formulation);
   // detach the owned particles flagged (erosion), as a refresh does
   void erode(const std::vector<char> &flags, MPSFormulation &formulation);
-  // reference to the current configuration; defgrad: each particle's material deformation
-  // gradient (3x3 row-major), which becomes its fref
-  void update_reference(const double *const *defgrad, MPSFormulation &formulation);
-  // the smallest reference distance to a partner of owned atom i (INFINITY: no partner)
-  double nearest_partner(int i) const;
+  // refreshes since the pair style was set up: the frozen particles' coefficients of an earlier
+  // evaluation are valid while it stays the same
+  bigint generation() const { return refreshes; }
+  // whether owned atom i reached the failure strain of fix mps/plastic in its trial state
+  // (it is detached at the next step)
+  bool failing(int i) const;
+
+  // with an updated reference: whether the last map found a bond beyond the reach (the
+  // reference must move at this force evaluation; collective at the map)
+  bool outgrown() const { return outgrown_bonds; }
   // how far a family reaches: break * re, grown with the stretch when the reference is updated
   double reach() const;
+  // the initial metric: fref^-1 of the owned and ghost atoms (for the weights and a family search
+  // in the initial configuration), and the length of dx at atom k pulled back through it
+  void prepare_metric();
+  double pulled_back(int k, const double *dx) const;
+  bool metric_invertible(int k) const { return fref_invertible[k]; }
+  // flags the owned and ghost atoms without bonds (detached: they join no family), forwarded
+  const double *flag_unbonded();
+  // the smallest reference distance to a partner of owned atom i (INFINITY: no partner)
+  double nearest_partner(int i) const;
 
   mps::FamilyView<float> view() const { return {offset, partner, weight, length}; }
   bool periodic() const;
@@ -90,17 +102,11 @@ class MPSFamilies : protected Pointers {
   }
   bool empty(int i) const { return offset[i] == offset[i + 1]; }
   int size(int i) const { return offset[i + 1] - offset[i]; }
+  // per owned atom: 0 moving, 1 fixed, 2 fixed with a fixed family (the coefficients need not
+  // be computed again)
+  const unsigned char *frozen() const { return frozen_flags; }
+  const double *volume() const { return volumes; } // m / rho, owned and ghost
   double memory_usage() const;
-
-  double *volume = nullptr;        // m / rho, owned and ghost
-  unsigned char *frozen = nullptr; // 0 moving, 1 fixed, 2 fixed with a fixed family
-  // per owned atom, 1: its body is in free flight, not computed (MPSFreeFlight; null: none)
-  const unsigned char *idle = nullptr;
-  bool coefficients_kept = false; // the frozen particles' coefficients match the local order
-  bool fresh = false;             // built in this run's setup: a degenerate family stops the run
-  // updated reference: a bond is stretched beyond the reach, so the reference must move at this
-  // force evaluation (collective)
-  bool update_requested = false;
 
  private:
   MPSForwarder *courier;
@@ -115,22 +121,23 @@ class MPSFamilies : protected Pointers {
   float *weight = nullptr;  // w(|X_ij|), fixed while the family is
   double *length = nullptr; // |X_ij| (bond_lengths only)
   double *detach = nullptr; // 1: detach (owned and ghost, the detach channel)
-  bigint stamp = -1;        // -1: stale
+  double *volumes = nullptr;
+  unsigned char *frozen_flags = nullptr;
+  bigint stamp = -1; // -1: stale
+  bigint refreshes = 0;
   bigint overstretched = 0; // bonds beyond the reach at the last map (updated reference)
+  bool outgrown_bonds = false;
+  bool fresh = false; // built in this run's setup: a degenerate family stops the run
   bigint detached_in_run = 0, detach_warning_at = 1;
   std::vector<char> had_bonds;
   std::vector<char> born_flags;               // owned atoms given a family by the last build
   const std::vector<char> *eroding = nullptr; // owned atoms to detach at this refresh
-  std::vector<mps::Mat<3>> fref_inverse;      // scratch of a refresh, owned and ghost atoms
+  std::vector<mps::Mat<3>> fref_inverse;      // the initial metric, owned and ghost atoms
   std::vector<char> fref_invertible;
 
   void map();
   void check_ghost_molecules();
-  void material_families(std::vector<int> &offsets, std::vector<tagint> &ids);
-  void grow_reach_with_stretch();
-  double pulled_back(int k, const double *dx) const;
   int geometry(MPSFormulation &formulation);
-  void invert_fref();
   double initial_distance(int i, int j, const double *dx) const;
   bool joins(int i, int j) const;
   void warn_detached(bigint count, tagint first, const double *at);

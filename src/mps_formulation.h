@@ -9,9 +9,9 @@
 
 #include "mps_channel.h"
 #include "mps_settings.h"
+#include "mps_tally.h"
 
-#include "kernel/material_law.h"
-#include "kernel/virial.h"
+#include "kernel/material/material_law.h"
 
 #include <cmath>
 #include <memory>
@@ -46,41 +46,27 @@ struct MPSModel {
   MPSSettings settings;
   const std::vector<mps::MaterialLaw> *laws;
   const int *type_material;
-  MPSFamilies *families;
-  MPSStepEstimator *estimator;
+  const MPSFamilies *families;
+  const MPSStepEstimator *estimator;
   FixMPSReference *ref;
   FixMPSPlastic *plastic; // null: elastic
   MPSForwarder *courier;
   bool keep_fields; // tensor: keep F and tau per atom (compute mps/strain, reference update)
 };
 
-// Where a pass tallies energy and virial: the pair style's accumulators and flags.
-struct MPSTally {
-  int eflag_global, eflag_atom, vflag_global, vflag_atom;
-  double *energy; // eng_vdwl
-  double *eatom;
-  double *virial; // [6]
-  double **vatom;
-
-  void particle_energy(int i, double e) const
-  {
-    if (eflag_global) *energy += e;
-    if (eflag_atom) eatom[i] += e;
-  }
-  // each pair is visited from both ends: half the pair virial per visit
-  template <int D> void pair_virial(int i, const double *dx, const double *fij) const
-  {
-    double v[6];
-    mps::half_pair_virial<D>(dx, fij, v);
-    if (vflag_global)
-      for (int n = 0; n < 6; n++) virial[n] += v[n];
-    if (vflag_atom)
-      for (int n = 0; n < 6; n++) vatom[i][n] += v[n];
-  }
+// What one force evaluation asks of a formulation's passes.
+struct MPSPass {
+  MPSTally tally;
+  bool eflag = false, vflag = false;
+  bool reuse = false;      // the coefficients of the frozen particles are those of the last pass
+  bool skip_fixed = false; // no forces on the particles of the fixed group
+  bool limit_due = false;  // offer each particle's stable step (MPSStepEstimator)
+  const unsigned char *idle = nullptr; // per owned atom, 1: in free flight, not computed
+  bool idle_particle(int i) const { return idle && idle[i]; }
 };
 
-// What the per-particle pass found: the running step estimate (when due), the largest
-// |F_ab - delta_ab|^2 (with an updated reference) and the lowest atom that cannot go on.
+// What the per-particle pass found on this rank: the running step estimate (when due), the
+// largest |F_ab - delta_ab|^2 (with an updated reference) and the lowest atom that cannot go on.
 struct MPSPassReport {
   double dt = INFINITY;
   double stretch = 1.0;
@@ -106,12 +92,11 @@ class MPSFormulation : protected Pointers {
   // per-particle reference geometry after a family refresh; ok[i]: i's family can carry stress
   virtual void geometry(std::vector<char> &ok) = 0;
   // pass 1: per-particle stress and force coefficients of the owned particles, and whatever the
-  // formulation communicates before the forces; reuse: keep the coefficients of the particles
-  // whose whole family is fixed
-  virtual MPSPassReport particles(const MPSTally &tally, bool eflag, bool reuse) = 0;
-  // the coefficients to the ghosts, then pass 2: forces on the owned atoms (skip_fixed: not on
-  // the particles of the fixed group)
-  virtual void forces(const MPSTally &tally, bool vflag, bool skip_fixed) = 0;
+  // formulation communicates before the forces (pass.reuse: keep the coefficients of the
+  // particles whose whole family is fixed)
+  virtual MPSPassReport particles(const MPSPass &pass) = 0;
+  // the coefficients to the ghosts, then pass 2: forces on the owned atoms
+  virtual void forces(const MPSPass &pass) = 0;
   // F (3x3 row-major) and the Cauchy stress of owned atom i at the last force evaluation
   virtual void deformation_gradient(int i, double *F) const = 0;
   virtual void cauchy_stress(int i, double *sigma) const = 0;

@@ -71,47 +71,44 @@ void MPSMaterials::resolve(mps::Kinematics kin, int dim, const FixMPSPlastic *pl
     law.data = m;
     law.elastic = mps::elastic_constants(m.youngs, m.poisson, m.density, kin);
     law.bulk_pairwise = law.elastic.lambda + 2.0 * law.elastic.mu / dim;
-    law.flow = mps::MaterialLaw::Flow::none;
-    if (plastic) {
-      const bool want_jc =
-          plastic->hardening == FixMPSPlastic::Hardening::johnson_cook ||
-          (plastic->hardening == FixMPSPlastic::Hardening::automatic && m.has_johnson_cook);
-      if (want_jc) {
-        if (!m.has_johnson_cook)
-          error->all(FLERR,
-                     "fix mps/plastic hardening johnson_cook: material '{}' has no "
-                     "johnson_cook line",
-                     m.name);
-        law.flow = mps::MaterialLaw::Flow::johnson_cook;
-        law.jc.p = m.jc;
-        law.jc.T_ref = m.reference_temperature;
-        law.jc.T_melt = m.melting_temperature;
-      } else {
-        if (m.curve.empty())
-          error->all(FLERR,
-                     "fix mps/plastic: material '{}' has neither a 'curve' nor a "
-                     "'johnson_cook' line",
-                     m.name);
-        law.flow = mps::MaterialLaw::Flow::curve;
-        law.curve = mps::TabulatedHardening(m.curve, m.youngs);
-      }
-    }
+    if (plastic) law.hardening = hardening_of(m, plastic->hardening);
     laws.push_back(law);
   }
+}
+
+// The hardening law of material m: the one fix mps/plastic names (override), else the one its
+// block names, else the only one it gives data for.
+mps::Hardening::Law MPSMaterials::hardening_of(const mps::Material &m,
+                                               const std::string &override_name) const
+{
+  std::string name = override_name.empty() ? m.hardening : override_name;
+  const auto given = mps::Hardening::given(m.hardening_data);
+  if (name.empty()) {
+    if (given.empty())
+      error->all(FLERR,
+                 "fix mps/plastic: material '{}' (file {}, line {}) gives no hardening law: add "
+                 "the lines of one of {}",
+                 m.name, m.file, m.line, mps::Hardening::choices());
+    if (given.size() > 1) {
+      std::string list;
+      for (const auto &g : given) list += (list.empty() ? "" : ", ") + g;
+      error->all(FLERR,
+                 "fix mps/plastic: material '{}' (file {}, line {}) gives the data of several "
+                 "hardening laws ({}): choose one with 'hardening NAME' in its block, or for "
+                 "every material with 'fix mps/plastic hardening NAME'",
+                 m.name, m.file, m.line, list);
+    }
+    name = given[0];
+  }
+  if (!mps::Hardening::gives(m.hardening_data, name))
+    error->all(FLERR,
+               "fix mps/plastic hardening {}: material '{}' (file {}, line {}) has no {} data",
+               name, m.name, m.file, m.line, name);
+  return mps::Hardening::make(name, m.hardening_data, m);
 }
 
 std::string MPSMaterials::describe_flow(int m) const
 {
   const auto &law = laws[m];
-  if (law.flow == mps::MaterialLaw::Flow::curve)
-    return fmt::format(
-        "    J2 plasticity, tabulated hardening from {} curve points, yield {:.6g}\n",
-        law.curve.sigma.size(), law.curve.sigma[0]);
-  if (law.flow == mps::MaterialLaw::Flow::johnson_cook)
-    return fmt::format(
-        "    J2 plasticity, Johnson-Cook A {:.6g} B {:.6g} n {:.6g} C {:.6g} m {:.6g} "
-        "rate0 {:.6g} T_ref {:.6g} T_melt {:.6g}, Taylor-Quinney {:.3g}\n",
-        law.jc.p.A, law.jc.p.B, law.jc.p.n, law.jc.p.C, law.jc.p.m, law.jc.p.rate0, law.jc.T_ref,
-        law.jc.T_melt, law.data.taylor_quinney);
-  return std::string();
+  return law.plastic() ? "    J2 plasticity, " + law.describe() + "\n" : std::string();
 }

@@ -7,7 +7,7 @@
 
 #include "pointers.h"
 
-#include "kernel/material_law.h"
+#include "kernel/material/material_law.h"
 
 #include <string>
 #include <vector>
@@ -28,13 +28,17 @@ class MPSMaterials : protected Pointers {
   void read_file(const std::string &file);
   // index of the material called name (-1: none)
   int find(const std::string &name) const;
-  // The laws for kinematics kin in dimension dim; plastic (null: elastic) selects the hardening.
+  // The laws for kinematics kin in dimension dim; with fix mps/plastic (null: elastic) each takes
+  // its material's hardening law, or the one the fix names for all.
   void resolve(mps::Kinematics kin, int dim, const FixMPSPlastic *plastic);
   // The log line of law m's plasticity (empty if elastic).
   std::string describe_flow(int m) const;
 
   std::vector<mps::Material> materials;
   std::vector<mps::MaterialLaw> laws;
+
+ private:
+  mps::Hardening::Law hardening_of(const mps::Material &m, const std::string &override_name) const;
 };
 
 } // namespace LAMMPS_NS

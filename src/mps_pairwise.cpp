@@ -9,9 +9,10 @@
 #include "mps_families.h"
 #include "mps_step_estimator.h"
 
-#include "kernel/family_loops.h"
-#include "kernel/pairwise.h"
-#include "kernel/stable_step.h"
+#include "kernel/discretisation/family_loops.h"
+#include "kernel/discretisation/pairwise.h"
+#include "kernel/material/material_point.h"
+#include "kernel/discretisation/stable_step.h"
 
 #include "atom.h"
 #include "domain.h"
@@ -62,7 +63,7 @@ void MPSPairwise::geometry(std::vector<char> &ok)
   });
 }
 
-MPSPassReport MPSPairwise::particles(const MPSTally &tally, bool eflag, bool reuse)
+MPSPassReport MPSPairwise::particles(const MPSPass &pass)
 {
   MPSPassReport report;
   const bool periodic = model.families->periodic();
@@ -72,11 +73,11 @@ MPSPassReport MPSPairwise::particles(const MPSTally &tally, bool eflag, bool reu
         constexpr bool E = decltype(e)::value, P = decltype(p)::value;
         constexpr bool PL = decltype(pl)::value;
         if (dim == 2)
-          report = particle_pass<2, E, P, PL>(tally, reuse);
+          report = particle_pass<2, E, P, PL>(pass);
         else
-          report = particle_pass<3, E, P, PL>(tally, reuse);
+          report = particle_pass<3, E, P, PL>(pass);
       },
-      eflag, periodic, model.plastic != nullptr);
+      pass.eflag, periodic, model.plastic != nullptr);
   return report;
 }
 
@@ -92,9 +93,10 @@ void MPSPairwise::detached_state(int i)
 // Pass 1: the volumetric strain of each owned particle and, with plasticity, its radial
 // return; the bonds' plastic extensions (both ends apply the mean of their returns, so the two
 // copies of a bond's state stay equal and the pair forces need no per-bond communication);
-// the force coefficients, and the energy.
+// the force coefficients, and the energy. Particles in free flight are skipped by every loop: they
+// carry no stress and no energy, and their bonds keep their plastic extensions.
 template <int D, bool EFLAG, bool PERIODIC, bool PLASTIC>
-MPSPassReport MPSPairwise::particle_pass(const MPSTally &tally, bool reuse_frozen)
+MPSPassReport MPSPairwise::particle_pass(const MPSPass &pass)
 {
   MPSPassReport report;
   const auto &fam = *model.families;
@@ -105,9 +107,10 @@ MPSPassReport MPSPairwise::particle_pass(const MPSTally &tally, bool reuse_froze
   const int *type = atom->type;
   const tagint *tag = atom->tag;
   double **v = atom->v;
-  const double *volume = fam.volume;
+  const double *volume = fam.volume();
+  const unsigned char *frozen = fam.frozen();
   double **bonds = PLASTIC ? model.ref->pairvalues : nullptr;
-  const bool limit_due = estimator.due();
+  const bool limit_due = pass.limit_due;
   auto law_of = [&](int i) -> const mps::MaterialLaw & {
     return (*model.laws)[model.type_material[type[i]]];
   };
@@ -115,11 +118,12 @@ MPSPassReport MPSPairwise::particle_pass(const MPSTally &tally, bool reuse_froze
   // a held particle's bond plastic extensions still move at fixed positions (each bond takes
   // the mean of its two ends' returns, so they settle over several steps) and feed its held
   // neighbours that moving ones read: with plasticity every stress is computed
-  const bool reuse = reuse_frozen && !EFLAG && !PLASTIC;
+  const bool reuse = pass.reuse && !EFLAG && !PLASTIC;
+  auto skipped = [&](int i) { return fam.empty(i) || pass.idle_particle(i); };
   mps::StableStep<D> limit;
   for (int i = 0; i < nlocal; i++) {
-    if (reuse && fam.frozen[i] == 2) continue;
-    if (fam.empty(i) || (fam.idle && fam.idle[i])) {
+    if (reuse && frozen[i] == 2) continue;
+    if (skipped(i)) {
       detached_state(i);
       // a body in free flight is stress free, but its speed still bounds the step
       if (!fam.empty(i) && limit_due)
@@ -169,7 +173,7 @@ MPSPassReport MPSPairwise::particle_pass(const MPSTally &tally, bool reuse_froze
   if constexpr (PLASTIC) {
     model.courier->forward({"pairwise plastic return", coef, nullptr, plastic_theta, 2});
     for (int i = 0; i < nlocal; i++) {
-      if (fam.empty(i)) continue;
+      if (skipped(i)) continue;
       const auto &law = law_of(i);
       double *pv = bonds[i];
       const double th_i = coef[i][plastic_theta], dl_i = coef[i][plastic_delta];
@@ -193,13 +197,13 @@ MPSPassReport MPSPairwise::particle_pass(const MPSTally &tally, bool reuse_froze
       coef[i][c_vol] = pc.c_vol;
       coef[i][c_dev] = pc.c_dev;
       if constexpr (EFLAG)
-        tally.particle_energy(i,
-                              volume[i] * (0.5 * law.bulk_pairwise * th_i * th_i +
+        pass.tally.particle_energy(i, volume[i] *
+                                          (0.5 * law.bulk_pairwise * th_i * th_i +
                                            0.5 * law.elastic.mu * (D + 2) * D / n0[i] * sum_we2));
     }
   } else if constexpr (EFLAG) {
     for (int i = 0; i < nlocal; i++) {
-      if (fam.empty(i)) continue; // no bond, no energy (n0 = 0)
+      if (skipped(i)) continue; // no bond (n0 = 0) or free flight: no energy
       const auto &law = law_of(i);
       double sum_we2 = 0.0;
       for (int c = view.begin(i); c < view.end(i); c++) {
@@ -207,14 +211,15 @@ MPSPassReport MPSPairwise::particle_pass(const MPSTally &tally, bool reuse_froze
         const double eps = mps::bond_strain<D>(view, pos, i, c, r0, r, w, dx);
         sum_we2 += w * eps * eps;
       }
-      tally.particle_energy(i, mps::pairwise_energy(theta[i], n0[i], volume[i], law.bulk_pairwise,
-                                                    law.elastic.mu, D, sum_we2));
+      pass.tally.particle_energy(i,
+                                 mps::pairwise_energy(theta[i], n0[i], volume[i], law.bulk_pairwise,
+                                                      law.elastic.mu, D, sum_we2));
     }
   }
   return report;
 }
 
-void MPSPairwise::forces(const MPSTally &tally, bool vflag, bool skip_fixed)
+void MPSPairwise::forces(const MPSPass &pass)
 {
   model.courier->forward({"pairwise force coefficients", coef, nullptr, c_vol, 2});
   const bool periodic = model.families->periodic();
@@ -224,28 +229,28 @@ void MPSPairwise::forces(const MPSTally &tally, bool vflag, bool skip_fixed)
         constexpr bool V = decltype(v)::value, P = decltype(p)::value;
         constexpr bool PL = decltype(pl)::value;
         if (dim == 2)
-          force_pass<2, V, P, PL>(tally, skip_fixed);
+          force_pass<2, V, P, PL>(pass);
         else
-          force_pass<3, V, P, PL>(tally, skip_fixed);
+          force_pass<3, V, P, PL>(pass);
       },
-      vflag, periodic, model.plastic != nullptr);
+      pass.vflag, periodic, model.plastic != nullptr);
 }
 
 // Pass 2: central pair forces on the owned particles (not on those of the fixed group, nor in
 // free flight)
 template <int D, bool VFLAG, bool PERIODIC, bool PLASTIC>
-void MPSPairwise::force_pass(const MPSTally &tally, bool skip_fixed)
+void MPSPairwise::force_pass(const MPSPass &pass)
 {
   const auto &fam = *model.families;
-  const unsigned char *frozen = fam.frozen, *idle = fam.idle;
+  const unsigned char *frozen = fam.frozen();
   double **bonds = PLASTIC ? model.ref->pairvalues : nullptr;
   mps::pairwise_forces<D, VFLAG>(
       atom->nlocal, fam.view(), fam.positions<PERIODIC>(), theta, coef,
       [&](int i, int k) {
         return PLASTIC ? mps::bond::slot(bonds[i], k)[mps::bond::trial_extension] : 0.0;
       },
-      atom->f, [&](int i) { return (skip_fixed && frozen[i]) || (idle && idle[i]); },
-      [&](int i, const double *dx, const double *fij) { tally.pair_virial<D>(i, dx, fij); });
+      atom->f, [&](int i) { return (pass.skip_fixed && frozen[i]) || pass.idle_particle(i); },
+      [&](int i, const double *dx, const double *fij) { pass.tally.pair_virial<D>(i, dx, fij); });
 }
 
 template <int D> void MPSPairwise::least_squares_gradient(int i, double *F) const
@@ -289,7 +294,7 @@ template <int D> void MPSPairwise::virial_stress(int i, double *sigma) const
   Mat<3> F;
   least_squares_gradient<D>(i, &F.a[0][0]);
   const double J = mps::determinant(F);
-  for (int k = 0; k < 9; k++) sigma[k] = s3[k] / (J * fam.volume[i]);
+  for (int k = 0; k < 9; k++) sigma[k] = s3[k] / (J * fam.volume()[i]);
 }
 
 void MPSPairwise::deformation_gradient(int i, double *F) const

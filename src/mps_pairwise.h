@@ -22,8 +22,8 @@ class MPSPairwise : public MPSFormulation {
   int forward_width() const override { return 2; }
   void grow(int nmax) override;
   void geometry(std::vector<char> &ok) override;
-  MPSPassReport particles(const MPSTally &tally, bool eflag, bool reuse) override;
-  void forces(const MPSTally &tally, bool vflag, bool skip_fixed) override;
+  MPSPassReport particles(const MPSPass &pass) override;
+  void forces(const MPSPass &pass) override;
   // the least-squares F of the family, and the virial stress of the pair forces on i over its
   // current volume J V_i: computed on demand, the force loop pays nothing for them
   void deformation_gradient(int i, double *F) const override;
@@ -40,9 +40,8 @@ class MPSPairwise : public MPSFormulation {
   double **coef = nullptr; // owned and ghost
 
   template <int D, bool EFLAG, bool PERIODIC, bool PLASTIC>
-  MPSPassReport particle_pass(const MPSTally &tally, bool reuse);
-  template <int D, bool VFLAG, bool PERIODIC, bool PLASTIC>
-  void force_pass(const MPSTally &tally, bool skip_fixed);
+  MPSPassReport particle_pass(const MPSPass &pass);
+  template <int D, bool VFLAG, bool PERIODIC, bool PLASTIC> void force_pass(const MPSPass &pass);
   template <int D> void least_squares_gradient(int i, double *F) const;
   template <int D> void virial_stress(int i, double *sigma) const;
   void detached_state(int i);

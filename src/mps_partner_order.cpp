@@ -6,12 +6,12 @@
 
 #include "neigh_list.h"
 
-#include <algorithm>
+#include "kernel/discretisation/partner_order.h"
 
 using namespace LAMMPS_NS;
 
-void LAMMPS_NS::mps_partners_by_id(const NeighList *list, const tagint *tag, int nlocal,
-                                   std::vector<int> &offset, std::vector<int> &partner)
+void LAMMPS_NS::mps_partners_by_id(const NeighList *list, const tagint *tag, const double *const *x,
+                                   int nlocal, std::vector<int> &offset, std::vector<int> &partner)
 {
   std::vector<int> first(nlocal, -1);
   for (int ii = 0; ii < list->inum; ii++) first[list->ilist[ii]] = ii;
@@ -22,8 +22,7 @@ void LAMMPS_NS::mps_partners_by_id(const NeighList *list, const tagint *tag, int
     if (first[i] < 0) continue;
     const int *jlist = list->firstneigh[i];
     for (int jj = 0; jj < list->numneigh[i]; jj++) partner.push_back(jlist[jj] & NEIGHMASK);
-    std::sort(partner.begin() + offset[i], partner.end(),
-              [&](int a, int b) { return tag[a] < tag[b]; });
+    mps::order_partners(tag, x, partner.data() + offset[i], partner.data() + partner.size());
   }
   offset[nlocal] = static_cast<int>(partner.size());
 }

@@ -17,6 +17,7 @@ MPSSettings MPSSettings::parse(LAMMPS *lmp, int narg, char **arg)
     utils::missing_cmd_args(FLERR, "pair_style mps/elastoplastic",
                             error); // formulation and kinematics are required
   MPSSettings s;
+  for (int k = 0; k < narg; k++) s.text += std::string(k ? " " : "") + arg[k];
   const std::string f = arg[0];
   if (f == "tensor")
     s.form = Formulation::tensor;
@@ -26,17 +27,9 @@ MPSSettings MPSSettings::parse(LAMMPS *lmp, int narg, char **arg)
     error->all(FLERR,
                "Unknown pair_style mps/elastoplastic formulation '{}': use tensor or pairwise", f);
   const std::string k = arg[1];
-  if (k == "plane_strain")
-    s.kin = mps::Kinematics::plane_strain;
-  else if (k == "plane_stress")
-    s.kin = mps::Kinematics::plane_stress;
-  else if (k == "3d")
-    s.kin = mps::Kinematics::three_d;
-  else
-    error->all(FLERR,
-               "Unknown pair_style mps/elastoplastic kinematics '{}': use plane_strain, "
-               "plane_stress or 3d",
-               k);
+  if (!mps::KinematicsTable::with_name(k, [&](auto t) { s.kin = decltype(t)::type::id; }))
+    error->all(FLERR, "Unknown pair_style mps/elastoplastic kinematics '{}': use {}", k,
+               mps::KinematicsTable::choices());
 
   for (int iarg = 2; iarg < narg; iarg += 2) {
     const std::string key = arg[iarg];
@@ -105,8 +98,9 @@ MPSSettings MPSSettings::parse(LAMMPS *lmp, int narg, char **arg)
                       "pairwise bonds measure strain from their reference length)");
   if (s.erode > 0.0 && !s.tensor())
     error->all(FLERR, "pair_style mps/elastoplastic erode needs the tensor formulation");
-  if (s.update > 0.0 && s.kin == mps::Kinematics::plane_stress)
-    error->all(FLERR, "pair_style mps/elastoplastic update is not available with plane_stress");
+  if (s.update > 0.0 && !mps::supports_updated_reference(s.kin))
+    error->all(FLERR, "pair_style mps/elastoplastic update is not available with {}",
+               mps::kinematics_name(s.kin));
   if (!s.tensor() && s.hourglass != DEFAULT_HOURGLASS)
     error->warning(FLERR, "pair_style mps/elastoplastic: hourglass has no effect with pairwise");
   return s;

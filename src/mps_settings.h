@@ -5,8 +5,8 @@
 #ifndef LMP_MPS_SETTINGS_H
 #define LMP_MPS_SETTINGS_H
 
-#include "kernel/elastic.h"
-#include "kernel/weight.h"
+#include "kernel/material/elastic.h"
+#include "kernel/discretisation/weight.h"
 
 #include <string>
 
@@ -39,6 +39,7 @@ struct MPSSettings {
   // erosion: a particle whose smallest principal stretch falls below this, or that inverts, is
   // detached instead of stopping the run (0: never; tensor only)
   double erode = 0.0;
+  std::string text; // the arguments as given (what the measured step factor belongs to)
 
   // The settings of a pair_style command, from the defaults (a re-issued pair_style does not
   // inherit the previous one's keywords); errors name the keyword.

@@ -4,6 +4,8 @@
 
 #include "mps_step_estimator.h"
 
+#include "mps_exact_sum.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
@@ -21,6 +23,7 @@ void MPSStepEstimator::init(std::vector<double> c, const double *type_spacing)
   wave_speed = std::move(c);
   spacing = type_spacing;
   local = {INFINITY, 1.0, 0};
+  global_dt = INFINITY;
 }
 
 std::string MPSStepEstimator::start_run()
@@ -67,29 +70,30 @@ bool MPSStepEstimator::begin_evaluation()
   return limit_due;
 }
 
-MPSStepEstimator::Limit MPSStepEstimator::stable_step() const
+// The lowest atom ID among the particles at the global estimate, and its stretch; in tagint
+// (64 bits with LAMMPS_BIGBIG), so that no ID is cut to an int.
+MPSStepEstimator::Limit MPSStepEstimator::limiting_particle() const
 {
-  struct {
-    double dt;
-    int tag;
-  } mine = {local.dt, static_cast<int>(local.tag)}, first;
-  MPI_Allreduce(&mine, &first, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
-  const double s = (mine.dt == first.dt && mine.tag == first.tag) ? local.stretch : INFINITY;
-  Limit all = {first.dt, 0.0, static_cast<tagint>(first.tag)};
+  const bool mine = local.dt == global_dt;
+  const tagint offer = mine ? local.tag : MAXTAGINT;
+  tagint tag = 0;
+  MPI_Allreduce(&offer, &tag, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  const double s = mine && local.tag == tag ? local.stretch : INFINITY;
+  Limit all = {global_dt, 0.0, tag == MAXTAGINT ? 0 : tag};
   MPI_Allreduce(&s, &all.stretch, 1, MPI_DOUBLE, MPI_MIN, world);
   return all;
 }
 
 // Compressed particles need smaller steps than the setup's l0 / (c + v): checked at every
 // running estimate until the first warning of the run.
-void MPSStepEstimator::check_step()
+bool MPSStepEstimator::step_exceeded(double local_dt) const
 {
-  if (!limit_due || warned || adaptive) return;
-  const int mine = update->dt > (1.0 - PRINT_PRECISION) * local.dt ? 1 : 0;
-  int any = 0;
-  MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
-  if (!any) return;
-  const auto lim = stable_step();
+  return limit_due && !warned && !adaptive && update->dt > (1.0 - PRINT_PRECISION) * local_dt;
+}
+
+void MPSStepEstimator::warn_step()
+{
+  const auto lim = limiting_particle();
   warned = true;
   if (comm->me == 0)
     error->warning(
@@ -162,13 +166,14 @@ void MPSStepEstimator::measure(const std::function<void()> &evaluate,
         }
       comm->forward_comm();
       evaluate();
-      double sums[2] = {0.0, 0.0}, all[2]; // u.K u, u.M u
+      // u.K u and u.M u, summed exactly: the factor below is then the same on any decomposition
+      mps::ExactSum uKu, uMu;
       for (int i = 0; i < nlocal; i++)
         for (int a = 0; a < 3; a++) {
-          sums[0] -= u[3 * i + a] * f[i][a] / eps;
-          sums[1] += mass_of(i) * u[3 * i + a] * u[3 * i + a];
+          uKu.add(-u[3 * i + a] * f[i][a] / eps);
+          uMu.add(mass_of(i) * u[3 * i + a] * u[3 * i + a]);
         }
-      MPI_Allreduce(sums, all, 2, MPI_DOUBLE, MPI_SUM, world);
+      const double all[2] = {mps_exact_sum(world, uKu), mps_exact_sum(world, uMu)};
       if (all[1] > 0.0) omega2 = MAX(omega2, all[0] / all[1]); // the Rayleigh quotient
       for (int i = 0; i < nlocal; i++)
         for (int a = 0; a < 3; a++)
@@ -184,10 +189,10 @@ void MPSStepEstimator::measure(const std::function<void()> &evaluate,
   comm->forward_comm();
   in_measurement = false;
 
-  // the Rayleigh quotient converges from below: a margin on omega; three digits, so that the
-  // factor does not depend on the summation order of the ranks
+  // the Rayleigh quotient converges from below: a margin on omega; three digits
   const double dt_linear =
       omega2 > 0.0 ? 2.0 / (LINEAR_LIMIT_MARGIN * std::sqrt(omega2)) : INFINITY;
+  measured_limit = dt_linear;
   step_factor = std::isfinite(l0c) ? std::floor(1000.0 * MIN(1.0, dt_linear / l0c)) / 1000.0 : 1.0;
   if (comm->me == 0)
     utils::logmesg(lmp,

@@ -46,19 +46,36 @@ class MPSStepEstimator : protected Pointers {
   {
     return wave_speed[type] + std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
   }
+  // the running estimate of the owned particles, and the smallest over all ranks (from the
+  // pair style's status reduction)
   void set_local(const Limit &l) { local = l; }
-  // the smallest over all ranks, with its atom and stretch (collective)
-  Limit stable_step() const;
-  // warn once per run when the time step exceeds the running estimate (collective)
-  void check_step();
+  void set_global(double dt) { global_dt = dt; }
+  // the smallest over all ranks: what fix mps/dt sets the step from
+  double stable_dt() const { return global_dt; }
+  // that estimate with its particle: the lowest atom ID among those that set it, and its
+  // stretch (collective)
+  Limit limiting_particle() const;
+  // whether this evaluation should warn that the time step exceeds the estimate local_dt of the
+  // owned particles (once per run, without fix mps/dt), and the warning (collective)
+  bool step_exceeded(double local_dt) const;
+  void warn_step();
 
   // 2 / omega_max by power iteration on the internal forces evaluate() adds to f, moving only
-  // the particles moving(i) names; sets the scale of every estimate (collective)
+  // the particles moving(i) names; sets the scale of every estimate (collective). The scale is
+  // kept with the key of the settings and materials it was measured for (restart files keep
+  // both: FixMPSReference), and measured again only for another key.
   bool measured() const { return step_factor >= 0.0; }
-  void forget() { step_factor = -1.0; }
+  void adopt(double factor)
+  {
+    step_factor = factor;
+    measured_limit = -1.0;
+  }
   void measure(const std::function<void()> &evaluate, const std::function<bool(int)> &moving);
   bool measuring() const { return in_measurement; }
   double step_scale() const { return step_factor; }
+  // the measured 2 / omega_max itself (-1: not measured in this pair style, e.g. adopted from a
+  // restart file)
+  const double *linear_limit() const { return &measured_limit; }
 
  private:
   static constexpr int LINEAR_LIMIT_ITERATIONS = 40;
@@ -69,9 +86,11 @@ class MPSStepEstimator : protected Pointers {
   std::vector<double> wave_speed;   // c per type
   const double *spacing = nullptr;  // l0 per type
   Limit local = {INFINITY, 1.0, 0}; // of the owned particles
+  double global_dt = INFINITY;
   // min(1, 2 / omega_max of the particles at the first setup over min l0 / c): every estimate
   // is scaled by it (-1: not measured yet)
   double step_factor = -1.0;
+  double measured_limit = -1.0;
   double setup_estimate = 0.0; // min l0 / (c + v_max) of the last run's setup
   double setup_vmax = 0.0;
   bool in_measurement = false;

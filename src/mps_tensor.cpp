@@ -9,10 +9,12 @@
 #include "mps_families.h"
 #include "mps_step_estimator.h"
 
-#include "kernel/family_loops.h"
-#include "kernel/hyperelastic.h"
-#include "kernel/stable_step.h"
-#include "kernel/tensor.h"
+#include "kernel/discretisation/family_loops.h"
+#include "kernel/material/hyperelastic.h"
+#include "kernel/material/kinematics.h"
+#include "kernel/material/material_point.h"
+#include "kernel/discretisation/stable_step.h"
+#include "kernel/discretisation/tensor.h"
 
 #include "atom.h"
 #include "domain.h"
@@ -71,7 +73,7 @@ void MPSTensor::geometry(std::vector<char> &ok)
       mps::family_moments(view, pos, i, K, sum_w, sum_wr2);
       const double mu = (*model.laws)[model.type_material[type[i]]].elastic.mu;
       hg_stiffness[i] =
-          sum_wr2 > 0.0 ? model.settings.hourglass * mu * fam.volume[i] / sum_wr2 : 0.0;
+          sum_wr2 > 0.0 ? model.settings.hourglass * mu * fam.volume()[i] / sum_wr2 : 0.0;
       if (fam.empty(i)) continue;
       Mat<3> A3 = Mat<3>::zero();
       bool invertible;
@@ -88,24 +90,21 @@ void MPSTensor::geometry(std::vector<char> &ok)
   });
 }
 
-MPSPassReport MPSTensor::particles(const MPSTally &tally, bool eflag, bool reuse)
+MPSPassReport MPSTensor::particles(const MPSPass &pass)
 {
   MPSPassReport report;
   const bool periodic = model.families->periodic();
-  const bool plane_stress = model.settings.kin == mps::Kinematics::plane_stress;
-  const int dim = domain->dimension;
-  mps_dispatch(
-      [&](auto e, auto p, auto pl) {
-        constexpr bool E = decltype(e)::value, P = decltype(p)::value;
-        constexpr bool PL = decltype(pl)::value;
-        if (plane_stress) // elastic only: fix mps/plastic refuses plane stress
-          report = particle_pass<2, E, P, false, true>(tally, reuse);
-        else if (dim == 2)
-          report = particle_pass<2, E, P, PL, false>(tally, reuse);
-        else
-          report = particle_pass<3, E, P, PL, false>(tally, reuse);
-      },
-      eflag, periodic, model.plastic != nullptr);
+  mps::KinematicsTable::with_id(model.settings.kin, [&](auto kinematics) {
+    using Kin = typename decltype(kinematics)::type;
+    mps_dispatch(
+        [&](auto e, auto p, auto pl) {
+          constexpr bool E = decltype(e)::value, P = decltype(p)::value;
+          // fix mps/plastic refuses a kinematics without J2 plasticity
+          constexpr bool PL = decltype(pl)::value && Kin::plasticity;
+          report = particle_pass<Kin, E, P, PL>(pass);
+        },
+        pass.eflag, periodic, model.plastic != nullptr);
+  });
   return report;
 }
 
@@ -131,26 +130,50 @@ template <int D> bool MPSTensor::crushed(const Mat<D> &F, double s)
   return mps::smallest_eigenvalue(C) < s * s;
 }
 
-// det of the material's deformation gradient F fref of particle i, for the inverted-particle
-// message only (fref is the identity without reference updates).
-template <int D> double MPSTensor::material_jacobian(int i, const Mat<D> &F) const
+Mat<3> MPSTensor::material_gradient(int i, const Mat<3> &F, double &max_distortion2) const
 {
+  double **fref = model.ref->fref;
+  if (!fref) return F;
+  Mat<3> R;
+  memcpy(&R.a[0][0], fref[i], 9 * sizeof(double));
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++) {
+      const double d = F.a[a][b] - (a == b ? 1.0 : 0.0);
+      max_distortion2 = MAX(max_distortion2, d * d);
+    }
+  return F * R;
+}
+
+// The lowest atom of the pass that is inverted, with the det of its material deformation
+// gradient F fref for the message.
+template <int D> void MPSTensor::report_inverted(int i, const Mat<D> &F, MPSPassReport &r) const
+{
+  const tagint tag = atom->tag[i];
+  if (r.bad != 0 && tag >= r.bad) return;
+  double **fref = model.ref->fref;
   double j = mps::determinant(F);
-  if (model.ref->fref) {
+  if (fref) {
     Mat<3> R;
-    memcpy(&R.a[0][0], model.ref->fref[i], 9 * sizeof(double));
+    memcpy(&R.a[0][0], fref[i], 9 * sizeof(double));
     j *= mps::determinant(R);
   }
-  return j;
+  r.bad = tag;
+  r.message = fmt::format("Step {}: atom {} is inverted (det F = {:.6g} <= 0): the time step is "
+                          "too large or the particle was crushed{}",
+                          update->ntimestep, tag, j,
+                          fref ? ", or its updated family has lost a direction (see the warnings "
+                                 "about stretched particles)"
+                               : "");
 }
 
 // Pass 1: deformation gradient, stress and force coefficients of the owned particles. With an
 // updated reference, F is the gradient from the current reference and fref that of the
 // reference from the initial configuration: the material sees F fref, the forces are those of
 // the current reference (P = tau F^-T over the initial volume, as V_ref P_ref = V0 tau F^-T).
-template <int D, bool EFLAG, bool PERIODIC, bool PLASTIC, bool PLANE_STRESS>
-MPSPassReport MPSTensor::particle_pass(const MPSTally &tally, bool reuse_frozen)
+template <class Kin, bool EFLAG, bool PERIODIC, bool PLASTIC>
+MPSPassReport MPSTensor::particle_pass(const MPSPass &pass)
 {
+  constexpr int D = Kin::space_dimension;
   MPSPassReport report;
   const auto &fam = *model.families;
   const auto view = fam.view();
@@ -160,23 +183,22 @@ MPSPassReport MPSTensor::particle_pass(const MPSTally &tally, bool reuse_frozen)
   const int *type = atom->type;
   const tagint *tag = atom->tag;
   double **v = atom->v;
-  double **fref = model.ref->fref;
   double **state = PLASTIC ? model.plastic->state : nullptr;
   double **trial = PLASTIC ? model.plastic->trial : nullptr;
   const double *last_increment = PLASTIC ? model.plastic->last_increment : nullptr;
-  const double *volume = fam.volume;
+  const double *volume = fam.volume();
+  const unsigned char *frozen = fam.frozen();
   const double dt = update->dt;
-  const bool limit_due = estimator.due();
-  const bool reuse = reuse_frozen && !EFLAG;
+  const bool reuse = pass.reuse && !EFLAG;
   const double erode = model.settings.erode;
   if (erode > 0.0) eroded.assign(nlocal, 0);
   mps::StableStep<D> limit;
   for (int i = 0; i < nlocal; i++) {
-    if (reuse && fam.frozen[i] == 2) continue;
-    if (fam.empty(i) || (fam.idle && fam.idle[i])) {
+    if (reuse && frozen[i] == 2) continue;
+    if (fam.empty(i) || pass.idle_particle(i)) {
       detached_state(i);
       // a body in free flight is stress free, but its speed still bounds the step
-      if (!fam.empty(i) && limit_due)
+      if (!fam.empty(i) && pass.limit_due)
         limit.offer_stretch(estimator.scale(type[i]), estimator.signal_speed(v[i], type[i]), 1.0,
                             tag[i]);
       continue;
@@ -193,11 +215,11 @@ MPSPassReport MPSTensor::particle_pass(const MPSTally &tally, bool reuse_frozen)
     Mat<D> P, Fs = F; // Fs: the in-plane material deformation gradient, for the step limit
     double W = 0.0;
     bool ok;
-    if constexpr (PLANE_STRESS) {
-      // the 2D plane-stress law
-      Mat<2> F2 = mps::in_plane(mps::embed(F, 1.0)), tau, P2;
-      ok = mps::neo_hookean<2>(F2, law.elastic.bulk, law.elastic.mu, tau, W) &&
-           mps::first_piola<2>(F2, tau, P2);
+    if constexpr (Kin::law_dimension == 2) {
+      // a 2D law (plane stress): elastic only
+      Mat<2> tau, P2;
+      ok = mps::neo_hookean<2>(F, law.elastic.bulk, law.elastic.mu, tau, W) &&
+           mps::first_piola<2>(F, tau, P2);
       if (ok) {
         const Mat<3> t3 = mps::embed(tau, 0.0), P3 = mps::embed(P2, 0.0);
         if (kirchhoff) memcpy(kirchhoff[i], &t3.a[0][0], 9 * sizeof(double));
@@ -206,21 +228,11 @@ MPSPassReport MPSTensor::particle_pass(const MPSTally &tally, bool reuse_frozen)
       }
     } else {
       const Mat<3> F3 = mps::embed(F, 1.0);
-      Mat<3> Fm = F3; // the material's deformation gradient
-      if (fref) {
-        Mat<3> R;
-        memcpy(&R.a[0][0], fref[i], 9 * sizeof(double));
-        Fm = F3 * R;
-        if constexpr (D == 2)
-          Fs = mps::in_plane(Fm);
-        else
-          Fs = Fm;
-        for (int a = 0; a < 3; a++)
-          for (int b = 0; b < 3; b++) {
-            const double d = F3.a[a][b] - (a == b ? 1.0 : 0.0);
-            report.max_distortion2 = MAX(report.max_distortion2, d * d);
-          }
-      }
+      const Mat<3> Fm = material_gradient(i, F3, report.max_distortion2);
+      if constexpr (D == 2)
+        Fs = mps::in_plane(Fm);
+      else
+        Fs = Fm;
       // erosion: a particle crushed below the smallest stretch (or inverted) is detached by the
       // caller, which repeats the pass; it carries no stress meanwhile
       if (erode > 0.0 && crushed(Fs, erode)) {
@@ -229,18 +241,19 @@ MPSPassReport MPSTensor::particle_pass(const MPSTally &tally, bool reuse_frozen)
         detached_state(i);
         continue;
       }
-      Mat<3> tau, P3;
-      Mat<2> P2;
+      const auto mp = mps::material_point<PLASTIC>(law, Fm, PLASTIC ? state[i] : nullptr,
+                                                   PLASTIC ? trial[i] : nullptr, dt, volume[i],
+                                                   PLASTIC ? last_increment[i] : 0.0);
+      W = mp.W;
       // plane strain: F and tau are block diagonal, so the in-plane block of P = tau F^-T
       // needs only the in-plane blocks
-      ok = mps::particle_stress<PLASTIC>(law, Fm, PLASTIC ? state[i] : nullptr,
-                                         PLASTIC ? trial[i] : nullptr, dt, volume[i], tau, W,
-                                         PLASTIC ? last_increment[i] : 0.0) &&
-           (D == 2 ? mps::first_piola<2>(mps::in_plane(F3), mps::in_plane(tau), P2)
-                   : mps::first_piola<3>(F3, tau, P3));
+      Mat<3> P3;
+      Mat<2> P2;
+      ok = mp.ok && (D == 2 ? mps::first_piola<2>(mps::in_plane(F3), mps::in_plane(mp.tau), P2)
+                            : mps::first_piola<3>(F3, mp.tau, P3));
       if (ok) {
         if (defgrad) {
-          memcpy(kirchhoff[i], &tau.a[0][0], 9 * sizeof(double));
+          memcpy(kirchhoff[i], &mp.tau.a[0][0], 9 * sizeof(double));
           memcpy(defgrad[i], &Fm.a[0][0], 9 * sizeof(double));
         }
         for (int a = 0; a < D; a++)
@@ -248,24 +261,16 @@ MPSPassReport MPSTensor::particle_pass(const MPSTally &tally, bool reuse_frozen)
       }
     }
     if (!ok) {
-      if (report.bad == 0 || tag[i] < report.bad) {
-        report.bad = tag[i];
-        report.message = fmt::format("Step {}: atom {} is inverted (det F = {:.6g} <= 0): the "
-                                     "time step is too large or the particle was crushed{}",
-                                     update->ntimestep, tag[i], material_jacobian(i, F),
-                                     fref ? ", or its updated family has lost a direction (see "
-                                            "the warnings about stretched particles)"
-                                          : "");
-      }
+      report_inverted(i, F, report);
       continue;
     }
 
-    if (limit_due)
+    if (pass.limit_due)
       limit.offer(estimator.scale(itype), estimator.signal_speed(v[i], itype), Fs, tag[i]);
 
     const auto c = mps::tensor_coefficients<D>(F, P, A, volume[i], hg_stiffness[i]);
     mps::store_tensor_coefficients<D>(c, coef[i]);
-    if (PLANE_STRESS && defgrad) {
+    if (Kin::law_dimension == 2 && defgrad) {
       const Mat<3> F3 = mps::embed(F, 1.0);
       memcpy(defgrad[i], &F3.a[0][0], 9 * sizeof(double));
     }
@@ -273,8 +278,8 @@ MPSPassReport MPSTensor::particle_pass(const MPSTally &tally, bool reuse_frozen)
     if constexpr (EFLAG) {
       Mat<D> K = Mat<D>::zero();
       mps::invert(A, K);
-      tally.particle_energy(i, volume[i] * W +
-                                   mps::hourglass_energy<D>(F, K, sum_wx2, hg_stiffness[i]));
+      pass.tally.particle_energy(i, volume[i] * W +
+                                        mps::hourglass_energy<D>(F, K, sum_wx2, hg_stiffness[i]));
     }
   }
   report.dt = limit.dt;
@@ -283,7 +288,7 @@ MPSPassReport MPSTensor::particle_pass(const MPSTally &tally, bool reuse_frozen)
   return report;
 }
 
-void MPSTensor::forces(const MPSTally &tally, bool vflag, bool skip_fixed)
+void MPSTensor::forces(const MPSPass &pass)
 {
   model.courier->forward({"tensor force coefficients", coef, nullptr, 0, ncoef});
   const bool periodic = model.families->periodic();
@@ -292,23 +297,22 @@ void MPSTensor::forces(const MPSTally &tally, bool vflag, bool skip_fixed)
       [&](auto v, auto p) {
         constexpr bool V = decltype(v)::value, P = decltype(p)::value;
         if (dim == 2)
-          force_pass<2, V, P>(tally, skip_fixed);
+          force_pass<2, V, P>(pass);
         else
-          force_pass<3, V, P>(tally, skip_fixed);
+          force_pass<3, V, P>(pass);
       },
-      vflag, periodic);
+      pass.vflag, periodic);
 }
 
 // Pass 2: forces on the owned particles (not on those of the fixed group, nor in free flight)
-template <int D, bool VFLAG, bool PERIODIC>
-void MPSTensor::force_pass(const MPSTally &tally, bool skip_fixed)
+template <int D, bool VFLAG, bool PERIODIC> void MPSTensor::force_pass(const MPSPass &pass)
 {
   const auto &fam = *model.families;
-  const unsigned char *frozen = fam.frozen, *idle = fam.idle;
+  const unsigned char *frozen = fam.frozen();
   mps::tensor_forces<D, VFLAG>(
       atom->nlocal, fam.view(), fam.positions<PERIODIC>(), coef, atom->f,
-      [&](int i) { return (skip_fixed && frozen[i]) || (idle && idle[i]); },
-      [&](int i, const double *dx, const double *fij) { tally.pair_virial<D>(i, dx, fij); });
+      [&](int i) { return (pass.skip_fixed && frozen[i]) || pass.idle_particle(i); },
+      [&](int i, const double *dx, const double *fij) { pass.tally.pair_virial<D>(i, dx, fij); });
 }
 
 void MPSTensor::deformation_gradient(int i, double *F) const

@@ -22,15 +22,13 @@ class MPSTensor : public MPSFormulation {
   int forward_width() const override { return ncoef; }
   void grow(int nmax) override;
   void geometry(std::vector<char> &ok) override;
-  MPSPassReport particles(const MPSTally &tally, bool eflag, bool reuse) override;
-  void forces(const MPSTally &tally, bool vflag, bool skip_fixed) override;
+  MPSPassReport particles(const MPSPass &pass) override;
+  void forces(const MPSPass &pass) override;
   void deformation_gradient(int i, double *F) const override;
   void cauchy_stress(int i, double *sigma) const override;
   const double *const *kept_deformation() const override { return defgrad; }
-  double memory_usage() const override;
-
- public:
   const std::vector<char> &eroding() const override { return eroded; }
+  double memory_usage() const override;
 
  private:
   int ncoef; // D * D + 1: B row-major, then k
@@ -42,13 +40,16 @@ class MPSTensor : public MPSFormulation {
   double **coef = nullptr;      // owned and ghost
   std::vector<char> eroded;     // owned: flagged by the last pass 1 (settings erode)
 
-  template <int D, bool EFLAG, bool PERIODIC, bool PLASTIC, bool PLANE_STRESS>
-  MPSPassReport particle_pass(const MPSTally &tally, bool reuse);
-  template <int D, bool VFLAG, bool PERIODIC>
-  void force_pass(const MPSTally &tally, bool skip_fixed);
+  // pass 1 for kinematics Kin (mps::KinematicsTable)
+  template <class Kin, bool EFLAG, bool PERIODIC, bool PLASTIC>
+  MPSPassReport particle_pass(const MPSPass &pass);
+  template <int D, bool VFLAG, bool PERIODIC> void force_pass(const MPSPass &pass);
   void detached_state(int i);
   template <int D> static bool crushed(const mps::Mat<D> &F, double s);
-  template <int D> double material_jacobian(int i, const mps::Mat<D> &F) const;
+  // F fref of particle i (fref: the reference's own deformation; identity without updates), and
+  // the largest |F_ab - delta_ab|^2 of the pass
+  mps::Mat<3> material_gradient(int i, const mps::Mat<3> &F, double &max_distortion2) const;
+  template <int D> void report_inverted(int i, const mps::Mat<D> &F, MPSPassReport &r) const;
 };
 
 } // namespace LAMMPS_NS

@@ -12,8 +12,7 @@
 #include "mps_formulation.h"
 #include "mps_free_flight.h"
 #include "mps_materials.h"
-
-#include "kernel/stable_step.h"
+#include "mps_reference_update.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -38,7 +37,8 @@ static constexpr char FIX_ID[] = "MPS_REFERENCE";
 
 PairMPSElastoplastic::PairMPSElastoplastic(LAMMPS *lmp)
     : Pair(lmp), materials(new MPSMaterials(lmp)), contact_model(new MPSContact(lmp)),
-      families(new MPSFamilies(lmp, this)), flight(new MPSFreeFlight(lmp)), estimator(lmp)
+      families(new MPSFamilies(lmp, this)), reference(new MPSReferenceUpdate(lmp)),
+      flight(new MPSFreeFlight(lmp)), estimator(lmp)
 {
   single_enable = 0;
   restartinfo = 0;
@@ -68,7 +68,10 @@ PairMPSElastoplastic::~PairMPSElastoplastic()
     memory->destroy(type_spacing);
     memory->destroy(re_pair);
   }
-  if (fixref && modify->get_fix_by_id(FIX_ID)) modify->delete_fix(FIX_ID);
+  if (fixref && modify->get_fix_by_id(FIX_ID)) {
+    fixref->at_end_of_run = nullptr;
+    modify->delete_fix(FIX_ID);
+  }
   // the sort bin was ours, not the deck's: another pair style picks its own
   if (sort_binsize > 0.0 && atom->userbinsize == sort_binsize) atom->userbinsize = 0.0;
 }
@@ -77,8 +80,9 @@ PairMPSElastoplastic::~PairMPSElastoplastic()
 
 void PairMPSElastoplastic::settings(int narg, char **arg)
 {
+  // the linear limit is measured again at the next setup if these settings change it
+  // (settings_key)
   set = MPSSettings::parse(lmp, narg, arg);
-  estimator.forget(); // the linear limit is measured again at the next setup
 }
 
 void PairMPSElastoplastic::coeff(int narg, char **arg)
@@ -157,8 +161,7 @@ void PairMPSElastoplastic::init_style()
   const int dim = domain->dimension;
   if (dim != mps::space_dimension(set.kin))
     error->all(FLERR, "Pair style mps/elastoplastic {} does not match dimension {}: use {}",
-               mps::kinematics_name(set.kin), dim,
-               dim == 2 ? "plane_strain or plane_stress" : "3d");
+               mps::kinematics_name(set.kin), dim, mps::KinematicsTable::of_dimension(dim));
 
   if (set.bodies == MPSSettings::Bodies::molecule && !atom->molecule_flag)
     error->all(FLERR, "pair_style mps/elastoplastic bodies molecule needs molecule IDs: an atom "
@@ -192,6 +195,7 @@ void PairMPSElastoplastic::init_style()
   double remax = 0.0;
   for (int t = 1; t <= ntypes; t++) type_spacing[t] = std::pow(all[t], 1.0 / dim);
   families->start_run();
+  reference->start_run();
   for (int i = 1; i <= ntypes; i++)
     for (int j = 1; j <= ntypes; j++) {
       const double l0 = MAX(type_spacing[i], type_spacing[j]);
@@ -251,10 +255,12 @@ void PairMPSElastoplastic::init_style()
         dynamic_cast<FixMPSReference *>(modify->add_fix(fmt::format("{} all {}", FIX_ID, FIX_ID)));
   // on the configuration the families are built from (later runs may compress the body)
   if (!fixref->built) check_particle_volumes();
+  fixref->at_end_of_run = [this]() { raise_coincident(); };
 
   // Families reach as far as break_factor * re (further once an updated reference has grown
   // the reach with the stretch): ghosts must cover that plus the skin.
-  const double ghost_range = MAX(set.break_factor * remax, fixref->reach) + neighbor->skin;
+  const double ghost_range =
+      MAX(set.break_factor * remax, fixref->reach_with_pending()) + neighbor->skin;
   if (comm->cutghostuser < ghost_range) comm->cutghostuser = ghost_range;
 
   if (plastic && !set.tensor()) fixref->set_pair_values(mps::bond::size);
@@ -278,17 +284,28 @@ void PairMPSElastoplastic::init_style()
           MAX(law.elastic.c_p, std::sqrt(law.elastic.mu * (dim + 2) / law.data.density));
   }
   estimator.init(wave_speed, type_spacing);
+  // the step factor measured for these settings and materials is kept (also in restart files)
+  const uint64_t key = settings_key();
+  if (!(estimator.measured() && key == step_key)) {
+    if (fixref->step_factor >= 0.0 && fixref->step_key == key)
+      estimator.adopt(fixref->step_factor);
+    else
+      estimator.adopt(-1.0);
+  }
+  step_key = key;
   flight->init(set.skip_free_flight, body_map.get(), fixref, type_spacing);
-  warned_reach = false;
 
   families->init({set.weight, set.break_factor, re_pair, body_map.get(), type_spacing,
-                  type_material, &mat, fixed_groupbit, !set.tensor(), remax, set.update},
+                  type_material, &mat, fixed_groupbit, !set.tensor(), remax, set.update > 0.0},
                  fixref, plastic);
+  reference->init({set.update, set.break_factor, remax, re_pair, body_map.get(), type_spacing},
+                  fixref, families.get(), &estimator);
+  kept_generation = -1;
   const MPSModel model{set,    &materials->laws, type_material, families.get(), &estimator,
                        fixref, plastic,          this,          keep_fields};
   form = MPSFormulation::create(lmp, model);
   // the widest channel: the formulation's, or the plastic state the bonding criteria read
-  comm_forward = std::max(form->forward_width(), MPSContact::criterion_count);
+  comm_forward = std::max(form->forward_width(), contact_model->criterion_count());
   print_laws();
 }
 
@@ -386,16 +403,15 @@ double PairMPSElastoplastic::init_one(int i, int j)
   if (!body_map->may_differ(i, j)) return 0.0;
   const auto &mat = materials->materials;
   // the instability criterion reads the Johnson-Cook adiabatic tangent: it needs that law
-  const auto &cs = contact_model->settings(i, j);
-  if (cs.strength > 0.0 && cs.criterion == MPSContact::Settings::Criterion::instability)
+  if (contact_model->needs_thermal_softening(i, j))
     for (int t : {i, j}) {
       const auto &law = materials->laws[type_material[t]];
-      if (!plastic || law.flow != mps::MaterialLaw::Flow::johnson_cook)
+      if (!law.thermal_softening())
         error->all(FLERR,
                    "pair_coeff {} {} contact adhesion instability: material {} (file {}, line {}) "
-                   "of type {} needs Johnson-Cook hardening (a johnson_cook line, and fix "
-                   "mps/plastic hardening johnson_cook or auto); the strain or temperature "
-                   "criteria work with any law",
+                   "of type {} needs a hardening law that softens with the temperature "
+                   "(johnson_cook), and fix mps/plastic; the strain or temperature criteria work "
+                   "with any law",
                    i, j, law.data.name, law.data.file, law.data.line, t);
     }
   return contact_model->resolve(i, j, mat[type_material[i]], mat[type_material[j]], type_spacing[i],
@@ -432,34 +448,32 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
       const tagint bad = contact_model->newborn_overlap(families->born(), message);
       mps_collective_error(lmp, bad, message);
     }
-  } else if (families->failure_pending()) {
+  } else if (last_status.failed > 0.0) {
     families->refresh(*form);
   }
   flight->check(rebuilt && have_contact ? &contact_model->partner_offsets() : nullptr);
 
   if (!estimator.measured()) {
     ev_init(0, 0);
-    families->coefficients_kept = false;
-    families->idle = nullptr; // the limit is measured on every particle
     const int *mask = atom->mask;
+    kept_generation = -1;
     estimator.measure([&]() { internal_forces(0, 0); },
                       [&](int i) {
                         return !families->empty(i) &&
                                !(fixed_groupbit && (mask[i] & fixed_groupbit));
                       });
-    families->coefficients_kept = false;
+    kept_generation = -1; // the coefficients are those of displaced particles
+    fixref->step_factor = estimator.step_scale();
+    fixref->step_key = step_key;
     ev_init(eflag, vflag);
   }
-  families->idle = flight->idle();
 
   estimator.begin_evaluation();
   internal_forces(eflag, vflag);
-  estimator.check_step();
-  families->coefficients_kept = fixed_groupbit != 0;
 
   pvector[0] = pvector[1] = 0.0;
   pvector[2] = 0.0;
-  pvector[3] = comm->me == 0 ? static_cast<double>(nupdates) : 0.0; // summed over ranks
+  pvector[3] = comm->me == 0 ? static_cast<double>(reference->count()) : 0.0; // summed over ranks
   pvector[4] = comm->me == 0 ? static_cast<double>(flight->sleeping_bodies()) : 0.0;
   pvector[5] = comm->me == 0 ? static_cast<double>(neroded) : 0.0;
   for (int i = 0; i < atom->nlocal; i++)
@@ -477,134 +491,130 @@ void PairMPSElastoplastic::build_families()
   flight->born(families->born());
 }
 
-// The internal (family) forces on the owned atoms, added to f. When some F strays too far from
-// the identity (keyword update), the reference moves to the current configuration and pass 1
-// is repeated (at most once: right after an update F is the identity to round-off); that
-// step's stresses are unchanged by the move.
+// The internal (family) forces on the owned atoms, added to f. One status reduction tells every
+// rank what the pass found; when some F strays too far from the identity (keyword update), the
+// reference moves to the current configuration and pass 1 is repeated (at most once: right
+// after an update F is the identity to round-off); that step's stresses are unchanged by the
+// move.
 void PairMPSElastoplastic::internal_forces(int eflag, int vflag)
 {
-  const bool ev = eflag_either != 0, vir = vflag_either != 0;
-  const MPSTally tally{eflag_global, eflag_atom, vflag_global, vflag_atom,
-                       &eng_vdwl,    eatom,      virial,       vatom};
+  MPSPass pass;
+  pass.tally = {eflag_global, eflag_atom, vflag_global, vflag_atom,
+                &eng_vdwl,    eatom,      virial,       vatom};
+  pass.eflag = eflag_either != 0;
+  pass.vflag = vflag_either != 0;
+  pass.skip_fixed = fixed_groupbit && !pass.vflag;
+  pass.limit_due = estimator.due();
+  pass.idle = estimator.measuring() ? nullptr : flight->idle(); // the limit: every particle
+  MPSStepStatus status;
   for (int attempt = 0; attempt < 2; attempt++) {
-    auto report = form->particles(tally, ev, families->coefficients_kept);
-    // erosion: the crushed particles are detached and the pass repeated (its energies too)
-    for (int round = 0; set.erode > 0.0 && round < 4; round++) {
-      int crushed = 0;
-      MPI_Allreduce(&report.eroded, &crushed, 1, MPI_INT, MPI_SUM, world);
-      if (crushed == 0) break;
-      families->erode(form->eroding(), *form);
-      neroded += crushed;
-      if (ev) ev_init(eflag, vflag);
-      report = form->particles(tally, ev, false);
+    // the frozen particles' coefficients of the last evaluation hold while the families do
+    pass.reuse = fixed_groupbit && kept_generation == families->generation();
+    auto report = form->particles(pass);
+    status = reduce_status(report);
+    if (status.eroding > 0.0) erode(report, status, pass, eflag, vflag);
+    if (pass.limit_due) {
+      estimator.set_local({report.dt, report.stretch, report.limit_tag});
+      estimator.set_global(-status.minus_dt);
     }
-    if (estimator.due()) estimator.set_local({report.dt, report.stretch, report.limit_tag});
-    mps_collective_error(lmp, report.bad, report.message);
-    if (attempt > 0 || estimator.measuring()) break;
-    if (!families->update_requested && !update_due(report.max_distortion2)) break;
-    update_reference();
+    if (status.inverted > 0.0) mps_collective_error(lmp, report.bad, report.message);
+    if (status.coincident > 0.0) raise_coincident();
+    if (status.step_exceeded > 0.0) estimator.warn_step();
+    if (attempt > 0 || estimator.measuring() || !reference->due(status.distortion2)) break;
+    reference->apply(form->kept_deformation(), *form);
     // the repeated pass tallies the particles' energies again
-    if (ev) ev_init(eflag, vflag);
+    if (pass.eflag) ev_init(eflag, vflag);
   }
-  form->forces(tally, vir, fixed_groupbit && !vir);
+  last_status = status;
+  kept_generation = families->generation();
+  form->forces(pass);
 }
 
-// Whether the largest |F_ab - delta_ab| (squared, on this rank) calls for a reference update.
-bool PairMPSElastoplastic::update_due(double max_distortion2) const
+// The one reduction of a force evaluation: what the pass found on each rank, the contact of the
+// last evaluation, and the particles that reached the failure strain.
+MPSStepStatus PairMPSElastoplastic::reduce_status(const MPSPassReport &report)
 {
-  if (set.update <= 0.0) return false;
-  double all = 0.0;
-  MPI_Allreduce(&max_distortion2, &all, 1, MPI_DOUBLE, MPI_MAX, world);
-  return all > set.update * set.update;
+  MPSStepStatus status;
+  status.distortion2 = report.max_distortion2;
+  status.eroding = report.eroded;
+  status.inverted = report.bad > 0 ? 1.0 : 0.0;
+  status.coincident = coincident_tag > 0 ? 1.0 : 0.0;
+  status.step_exceeded = estimator.step_exceeded(report.dt) ? 1.0 : 0.0;
+  if (estimator.due()) status.minus_dt = -report.dt;
+  if (plastic && plastic->failure_strain > 0.0)
+    for (int i = 0; i < atom->nlocal && status.failed == 0.0; i++)
+      if (families->failing(i)) status.failed = 1.0;
+  status.reduce(world);
+  return status;
 }
 
-// Compressed particles now sit closer than l0 in the reference: the log names the nearest
-// partners and the step they allow, d_min / (c + v) (the run's step check warns when dt
-// exceeds the estimate, which follows the compression through fref)
-void PairMPSElastoplastic::update_reference()
+// Erosion: the crushed particles are detached and the pass repeated (its energies too), until
+// none is left to erode (at most four rounds).
+void PairMPSElastoplastic::erode(MPSPassReport &report, MPSStepStatus &status, MPSPass &pass,
+                                 int eflag, int vflag)
 {
-  warn_reach(form->kept_deformation());
-  families->update_reference(form->kept_deformation(), *form);
-  nupdates++;
-  const int *type = atom->type;
-  double local[2] = {INFINITY, INFINITY}, all[2]; // nearest partner / l0, estimate
-  for (int i = 0; i < atom->nlocal; i++) {
-    const double d = families->nearest_partner(i);
-    if (d == INFINITY) continue;
-    local[0] = MIN(local[0], d / type_spacing[type[i]]);
-    local[1] =
-        MIN(local[1], estimator.step_scale() * d / estimator.signal_speed(atom->v[i], type[i]));
+  for (int round = 0; status.eroding > 0.0 && round < 4; round++) {
+    int crushed = 0;
+    MPI_Allreduce(&report.eroded, &crushed, 1, MPI_INT, MPI_SUM, world);
+    families->erode(form->eroding(), *form);
+    neroded += crushed;
+    if (pass.eflag) ev_init(eflag, vflag);
+    pass.reuse = false;
+    report = form->particles(pass);
+    status = reduce_status(report);
   }
-  MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_MIN, world);
-  if (comm->me == 0)
-    utils::logmesg(lmp,
-                   "pair mps/elastoplastic: reference update {} at step {}: nearest partners "
-                   "{:.4g} l0 apart, stable dt estimate {:.6g}\n",
-                   nupdates, update->ntimestep, all[0], all[1]);
 }
 
-// At a reference update (defgrad: the material deformation gradients the reference takes), a
-// family is rebuilt from the particles within the families' reach now (the ghosts reach no
-// further; it grows with the stretch up to four times break * re): along a direction the
-// material has stretched by more than reach / l0, even the particle's nearest neighbours of
-// the initial lattice lie beyond it, and the new family loses that direction, which can invert
-// it (examples/taylor/in.strip, doc/validation.md 6.3). Say so once per run, naming the
-// particle that is furthest past it (collective).
-void PairMPSElastoplastic::warn_reach(const double *const *defgrad)
+// Coincident particles of different bodies found by the last contact evaluation (their pair got
+// no force): the error, on every rank (collective).
+void PairMPSElastoplastic::raise_coincident()
 {
-  if (warned_reach) return;
-  struct {
-    double excess;
-    int tag;
-  } mine = {0.0, 0}, most;
-  double stretch = 0.0, reach = 0.0;
-  const int *type = atom->type;
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (families->empty(i)) continue;
-    const double lambda = mps::largest_stretch(defgrad[i]);
-    const double r = families->reach() / type_spacing[type[i]];
-    if (lambda / r > mine.excess) {
-      mine = {lambda / r, static_cast<int>(atom->tag[i])};
-      stretch = lambda;
-      reach = r;
-    }
-  }
-  MPI_Allreduce(&mine, &most, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
-  if (most.excess <= 1.0) return;
-  warned_reach = true;
-  double values[2] = {stretch, reach};
-  MPI_Bcast(values, 2, MPI_DOUBLE, mps_lowest_tag(lmp, most.tag == mine.tag ? mine.tag : 0).rank,
-            world);
-  if (comm->me == 0)
-    error->warning(FLERR,
-                   "Step {}: atom {} is stretched {:.3g} times along one direction since the "
-                   "start, beyond the reach of its updated family, {:.3g} l0 (it grows up to four "
-                   "times break * re): "
-                   "along it the family has lost even its nearest initial neighbours, which can "
-                   "invert particles (raise break; doc/validation.md 6.3)",
-                   update->ntimestep, most.tag, values[0], values[1]);
+  mps_collective_error(lmp, coincident_tag, coincident_message);
+  coincident_tag = 0;
 }
 
 void PairMPSElastoplastic::contact_forces(bool ev, bool vir)
 {
   // the bonding criteria of adhesion read the plastic state of both ends
   if (contact_model->adhesion)
-    forward({"interface plastic state", plastic->trial, nullptr, MPSContact::criterion_first,
-             MPSContact::criterion_count});
-  const MPSContact::Tally t{eflag_global, eflag_atom, vflag_global, vflag_atom,  &eng_vdwl,
-                            eatom,        virial,     vatom,        &pvector[0], &pvector[1]};
+    forward({"interface plastic state", plastic->trial, nullptr, contact_model->criterion_first(),
+             contact_model->criterion_count()});
+  const MPSTally t{eflag_global, eflag_atom, vflag_global, vflag_atom,
+                   &eng_vdwl,    eatom,      virial,       vatom};
+  MPSContact::Counts counts;
   const double *const *state = contact_model->adhesion ? plastic->trial : nullptr;
-  std::string message;
-  tagint bad = 0;
   const int dim = domain->dimension;
   mps_dispatch(
       [&](auto e, auto v) {
         constexpr bool E = decltype(e)::value, V = decltype(v)::value;
-        bad = dim == 2 ? contact_model->compute<2, E, V>(state, t, message)
-                       : contact_model->compute<3, E, V>(state, t, message);
+        coincident_tag =
+            dim == 2 ? contact_model->compute<2, E, V>(state, t, counts, coincident_message)
+                     : contact_model->compute<3, E, V>(state, t, counts, coincident_message);
       },
       ev, vir);
-  mps_collective_error(lmp, bad, message);
+  pvector[0] = counts.touching;
+  pvector[1] = counts.bonded;
+  // a pair without a direction got no force: at a setup the deck is wrong, so stop now; during a
+  // run the next status reduction (or the end of the run) raises it
+  if (update->setupflag) raise_coincident();
+}
+
+// What the step factor was measured for: the pair_style arguments, and each type's material and
+// spacing (FNV-1a, the same on every rank and build).
+uint64_t PairMPSElastoplastic::settings_key() const
+{
+  uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const void *data, size_t n) {
+    const auto *b = static_cast<const unsigned char *>(data);
+    for (size_t k = 0; k < n; k++) h = (h ^ b[k]) * 1099511628211ull;
+  };
+  mix(set.text.data(), set.text.size());
+  for (int t = 1; t <= atom->ntypes; t++) {
+    const auto &name = materials->materials[type_material[t]].name;
+    mix(name.data(), name.size());
+    mix(&type_spacing[t], sizeof(double));
+  }
+  return h;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -624,7 +634,7 @@ void PairMPSElastoplastic::contact_pairs(int i, int &touching, int &bonded) cons
 
 const double *PairMPSElastoplastic::particle_volumes() const
 {
-  return families->volume;
+  return families->volume();
 }
 
 const mps::Material &PairMPSElastoplastic::material(int m) const
@@ -651,28 +661,20 @@ void PairMPSElastoplastic::forward(const MPSChannel &channel)
 
 int PairMPSElastoplastic::pack_forward_comm(int n, int *list, double *buf, int, int *)
 {
-  const MPSChannel &ch = *sending;
-  int m = 0;
-  for (int ii = 0; ii < n; ii++) {
-    const int i = list[ii];
-    if (ch.rows)
-      for (int k = 0; k < ch.count; k++) buf[m++] = ch.rows[i][ch.first + k];
-    else
-      buf[m++] = ch.values[i];
-  }
-  return m;
+  return mps_pack_channel(*sending, n, list, buf);
 }
 
 void PairMPSElastoplastic::unpack_forward_comm(int n, int first, double *buf)
 {
-  const MPSChannel &ch = *sending;
-  int m = 0;
-  for (int i = first; i < first + n; i++) {
-    if (ch.rows)
-      for (int k = 0; k < ch.count; k++) ch.rows[i][ch.first + k] = buf[m++];
-    else
-      ch.values[i] = buf[m++];
-  }
+  mps_unpack_channel(*sending, n, first, buf);
+}
+
+// "linear_limit": the measured 2 / omega_max of the particles as set up (-1: not measured here)
+void *PairMPSElastoplastic::extract(const char *name, int &dim)
+{
+  dim = 0;
+  if (strcmp(name, "linear_limit") == 0) return const_cast<double *>(estimator.linear_limit());
+  return nullptr;
 }
 
 double PairMPSElastoplastic::memory_usage()

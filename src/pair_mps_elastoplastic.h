@@ -17,11 +17,13 @@ PairStyle(mps/elastoplastic,PairMPSElastoplastic);
 #include "mps_channel.h"
 #include "mps_settings.h"
 #include "mps_step_estimator.h"
+#include "mps_step_status.h"
 
-#include "kernel/elastic.h"
-#include "kernel/material_file.h"
-#include "kernel/weight.h"
+#include "kernel/material/elastic.h"
+#include "kernel/material/material_file.h"
+#include "kernel/discretisation/weight.h"
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,6 +37,9 @@ class MPSFamilies;
 class MPSFormulation;
 class MPSFreeFlight;
 class MPSMaterials;
+class MPSReferenceUpdate;
+struct MPSPass;
+struct MPSPassReport;
 
 // Internal forces of MPS elastic(-plastic) solids, and contact between bodies. Every particle
 // keeps the family it had in the reference configuration (FixMPSReference); each step runs two
@@ -43,8 +48,8 @@ class MPSMaterials;
 // to ghosts; pass 2 computes the forces of owned atoms only. No force is scattered to ghosts,
 // so the forces do not depend on newton_pair or on the number of ranks. This class is the
 // LAMMPS plumbing and the order of the step; the work is done by its parts (doc/architecture.md):
-// MPSSettings, MPSMaterials, MPSFamilies, MPSFormulation (MPSTensor, MPSPairwise), MPSContact
-// and MPSStepEstimator.
+// MPSSettings, MPSMaterials, MPSFamilies, MPSReferenceUpdate, MPSFormulation (MPSTensor,
+// MPSPairwise), MPSContact and MPSStepEstimator.
 class PairMPSElastoplastic : public Pair, public MPSForwarder {
  public:
   using Formulation = MPSSettings::Formulation;
@@ -61,6 +66,7 @@ class PairMPSElastoplastic : public Pair, public MPSForwarder {
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
   double memory_usage() override;
+  void *extract(const char *name, int &dim) override;
   void forward(const MPSChannel &channel) override;
 
   // Read by compute mps/strain, fix mps/plastic and fix mps/dt.
@@ -80,8 +86,10 @@ class PairMPSElastoplastic : public Pair, public MPSForwarder {
   // Stable time step at the positions and velocities of the last force evaluation on a step
   // that is a multiple of fix mps/dt's interval (without the fix: of every 10th step), or of
   // a setup: the smallest over particles of step_factor l0 / (c + |v|) times (tensor) the
-  // particle's smallest principal stretch, with that particle's ID and stretch. Collective.
-  StepLimit stable_step() const { return estimator.stable_step(); }
+  // particle's smallest principal stretch; and (collective) the particle that sets it, with its
+  // stretch.
+  double stable_dt() const { return estimator.stable_dt(); }
+  StepLimit limiting_particle() const { return estimator.limiting_particle(); }
   // Read by fix mps/heat and compute mps/strain.
   const MPSBodies &bodies() const { return *body_map; }
   double spacing_of_type(int t) const { return type_spacing[t]; }
@@ -95,13 +103,22 @@ class PairMPSElastoplastic : public Pair, public MPSForwarder {
   std::unique_ptr<MPSMaterials> materials;
   std::unique_ptr<MPSContact> contact_model; // contact between bodies
   std::unique_ptr<MPSFamilies> families;
+  std::unique_ptr<MPSReferenceUpdate> reference;
   std::unique_ptr<MPSFormulation> form;
   std::unique_ptr<MPSBodies> body_map; // from the settings and type_body, at init_style
   std::unique_ptr<MPSFreeFlight> flight;
   MPSStepEstimator estimator;
   bool have_contact = false;
-  bigint nupdates = 0; // reference updates since the pair style was defined
-  bigint neroded = 0;  // particles eroded (keyword erode) since the pair style was defined
+  bigint neroded = 0; // particles eroded (keyword erode) since the pair style was defined
+  // the status of the last force evaluation (its failure flag detaches at this one)
+  MPSStepStatus last_status;
+  // the families' generation whose frozen coefficients the last evaluation left (-1: none)
+  bigint kept_generation = -1;
+  uint64_t step_key = 0; // the settings and materials the step factor belongs to
+  // coincident particles of different bodies that the last contact evaluation found (raised at
+  // the next status reduction, or when the run ends)
+  tagint coincident_tag = 0;
+  std::string coincident_message;
 
   int *type_material = nullptr; // index into the materials, -1 if unset
   int *type_body = nullptr;     // body id, 0 if unset
@@ -118,11 +135,11 @@ class PairMPSElastoplastic : public Pair, public MPSForwarder {
 
   void check_particle_volumes();
   void print_laws();
+  uint64_t settings_key() const;
   void internal_forces(int eflag, int vflag);
-  bool update_due(double max_distortion2) const;
-  void update_reference();
-  void warn_reach(const double *const *defgrad);
-  bool warned_reach = false; // warn_reach() spoke in this run
+  MPSStepStatus reduce_status(const MPSPassReport &report);
+  void erode(MPSPassReport &report, MPSStepStatus &status, MPSPass &pass, int eflag, int vflag);
+  void raise_coincident();
   void contact_forces(bool eflag, bool vflag);
   void build_families();
 };

@@ -2,6 +2,8 @@
 # Configure and build LAMMPS with PLUGIN (and the peers' packages) in a cache folder outside the
 # clone, keyed by version and options, so a second set-up reuses it.
 # Usage: tools/build_lammps.sh LAMMPS_TREE CACHE_DIR   -> prints the build folder on stdout
+# MPS_LAMMPS_SIZES=bigbig builds LAMMPS with 64-bit atom IDs (default smallbig), in a folder of
+# its own (doc/testing.md: the suite with 64-bit IDs).
 set -euo pipefail
 
 tree=${1:?usage: build_lammps.sh LAMMPS_TREE CACHE_DIR}
@@ -19,7 +21,7 @@ options=(
   -D PKG_MACHDYN=on
   -D DOWNLOAD_EIGEN3=no
   -D PKG_OPENMP=on
-  -D LAMMPS_SIZES=smallbig
+  -D LAMMPS_SIZES=${MPS_LAMMPS_SIZES:-smallbig}
   -D CMAKE_EXPORT_COMPILE_COMMANDS=on
 )
 version=$(sed -n 's/^#define LAMMPS_VERSION "\(.*\)"/\1/p' "$tree/src/version.h" | tr -d ' ')

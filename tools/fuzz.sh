@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzz the material-file parser (src/kernel/material_file.h) with libFuzzer for a given time.
+# Fuzz the material-file parser (src/kernel/material/material_file.h) with libFuzzer for a given time.
 #
 #   bash tools/fuzz.sh [SECONDS]        (default 600)
 #
@@ -68,5 +68,5 @@ if command -v llvm-profdata >/dev/null && command -v llvm-cov >/dev/null; then
     >/dev/null
   llvm-profdata merge -o "$build/fuzz-coverage.profdata" "$build/fuzz-coverage.profraw"
   llvm-cov report "$cov_bin" -instr-profile="$build/fuzz-coverage.profdata" \
-    "$here/src/kernel/material_file.h" | sed 's/^/fuzz: coverage: /'
+    "$here/src/kernel/material/material_file.h" | sed 's/^/fuzz: coverage: /'
 fi

@@ -1,4 +1,4 @@
-# Fuzzing of the material-file parser (src/kernel/material_file.h, no LAMMPS dependency).
+# Fuzzing of the material-file parser (src/kernel/material/material_file.h, no LAMMPS dependency).
 #
 # Always: mps_fuzz_replay, the fuzz target with a plain main() (replay.cpp) built by the normal
 # compiler, and the ctest test fuzz.material_file.replay that runs the seed corpus (corpus/)

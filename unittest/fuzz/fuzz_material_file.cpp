@@ -1,11 +1,11 @@
-// libFuzzer target of the material-file parser (src/kernel/material_file.h): any byte string
+// libFuzzer target of the material-file parser (src/kernel/material/material_file.h): any byte string
 // is either a list of valid materials or a MaterialFileError naming the file and a line of the
 // input. Anything else (another exception, a crash, a sanitizer report, a parsed material that
 // breaks the documented rules) is a bug and aborts.
 //
 // Built by -D MPS_FUZZ=ON with clang (-fsanitize=fuzzer,address,undefined), run by tools/fuzz.sh;
 // replay.cpp runs the same function on the seed corpus in every ctest run.
-#include "kernel/material_file.h"
+#include "kernel/material/material_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -51,22 +51,27 @@ void check_material(const mps::Material &m, int nlines)
   for (double v : {m.specific_heat, m.melting_temperature, m.reference_temperature,
                    m.tensile_strength})
     check(std::isfinite(v) && v >= 0, "thermal or strength value negative", m.name);
-  for (size_t k = 0; k < m.curve.size(); k++) {
-    const auto &p = m.curve[k];
+  const auto &curve = m.data<mps::CurveHardening>().points;
+  for (size_t k = 0; k < curve.size(); k++) {
+    const auto &p = curve[k];
     check(std::isfinite(p.strain) && std::isfinite(p.stress) && p.strain > 0 && p.stress > 0,
           "curve point not positive", m.name);
     if (k > 0) {
-      check(p.strain > m.curve[k - 1].strain, "curve strain not increasing", m.name);
-      check(p.stress >= m.curve[k - 1].stress, "curve stress falling", m.name);
+      check(p.strain > curve[k - 1].strain, "curve strain not increasing", m.name);
+      check(p.stress >= curve[k - 1].stress, "curve stress falling", m.name);
     }
   }
-  if (!m.curve.empty())
-    check(std::fabs(m.curve[0].stress / m.curve[0].strain - m.youngs) <= 0.01 * m.youngs,
+  if (!curve.empty())
+    check(std::fabs(curve[0].stress / curve[0].strain - m.youngs) <= 0.01 * m.youngs,
           "first curve point off the elastic line", m.name);
-  if (m.has_johnson_cook)
-    check(m.jc.A > 0 && m.jc.B >= 0 && m.jc.n > 0 && m.jc.C >= 0 && m.jc.m > 0 &&
-              m.jc.rate0 > 0,
+  const auto &jc = m.data<mps::JohnsonCookHardening>();
+  if (jc.given())
+    check(jc.p.A > 0 && jc.p.B >= 0 && jc.p.n > 0 && jc.p.C >= 0 && jc.p.m > 0 &&
+              jc.p.rate0 > 0,
           "johnson_cook out of range", m.name);
+  if (!m.hardening.empty())
+    check(mps::Hardening::gives(m.hardening_data, m.hardening), "hardening names absent data",
+          m.name);
 }
 
 // Parse; return the error line (0: parsed) and check the result either way.

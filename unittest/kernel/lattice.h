@@ -3,10 +3,10 @@
 // and a few small-matrix utilities. Everything random takes an explicit seed.
 #pragma once
 
-#include "kernel/family_loops.h"
-#include "kernel/operators.h"
-#include "kernel/small_matrix.h"
-#include "kernel/weight.h"
+#include "kernel/discretisation/family_loops.h"
+#include "operators.h"
+#include "kernel/math/small_matrix.h"
+#include "kernel/discretisation/weight.h"
 
 #include <gtest/gtest.h>
 
@@ -159,7 +159,7 @@ std::vector<Family<D>> build_families(const std::vector<Point<D>> &X, double re,
 }
 
 // The families as the pair style's cache holds them (a compressed row over particle indices,
-// src/kernel/family_loops.h), with the row pointers of the reference positions X: what the
+// src/kernel/discretisation/family_loops.h), with the row pointers of the reference positions X: what the
 // family loops of the kernels take.
 template <int D> struct Cache {
   std::vector<int> offset, j;

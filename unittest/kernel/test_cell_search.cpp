@@ -1,9 +1,9 @@
-// The per-point radius search of src/kernel/cell_search.h against brute force: random points in
+// The per-point radius search of src/kernel/discretisation/cell_search.h against brute force: random points in
 // 3D and in a plane (a grid one cell thick), radii from zero to beyond the cloud, a cell edge
 // far below the radii (the grid then coarsens itself), and coincident points; every pair within
 // a point's radius is visited exactly once from that point, and no other.
 
-#include "kernel/cell_search.h"
+#include "kernel/discretisation/cell_search.h"
 
 #include <gtest/gtest.h>
 

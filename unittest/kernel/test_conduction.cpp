@@ -1,8 +1,8 @@
-// The conduction kernel (src/kernel/conduction.h): the MPS Laplacian written as pair
+// The conduction kernel (src/kernel/interaction/conduction.h): the MPS Laplacian written as pair
 // conductances is exact for quadratic fields inside square and cubic lattices, the conductance
 // stays bounded as particles close in, and the sub-step count keeps the update monotone.
 
-#include "kernel/conduction.h"
+#include "kernel/interaction/conduction.h"
 
 #include <gtest/gtest.h>
 

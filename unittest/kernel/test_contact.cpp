@@ -8,8 +8,8 @@
 // strength, linear softening to zero at the end of its range, minus the gradient of its energy).
 #include "lattice.h"
 
-#include "kernel/contact.h"
-#include "kernel/plastic_state.h"
+#include "kernel/interaction/contact.h"
+#include "kernel/material/plastic_state.h"
 
 #include <gtest/gtest.h>
 

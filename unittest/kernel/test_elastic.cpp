@@ -1,6 +1,6 @@
 // Elastic constants of the three kinematic modes against hand formulas, and the wave speeds
 // against the published table.
-#include "kernel/elastic.h"
+#include "kernel/material/elastic.h"
 
 #include <gtest/gtest.h>
 

@@ -5,10 +5,10 @@
 // leave the state, plastic work heats by the Taylor-Quinney fraction).
 #include "lattice.h"
 
-#include "kernel/elastic.h"
-#include "kernel/family_loops.h"
-#include "kernel/material_law.h"
-#include "kernel/plastic_state.h"
+#include "kernel/material/elastic.h"
+#include "kernel/discretisation/family_loops.h"
+#include "kernel/material/material_point.h"
+#include "kernel/material/plastic_state.h"
 
 #include <gtest/gtest.h>
 
@@ -205,8 +205,7 @@ mps::MaterialLaw copper_law()
   law.data.specific_heat = 383;
   law.data.taylor_quinney = 0.9;
   law.elastic = mps::elastic_constants(124e9, 0.34, 8960, mps::Kinematics::three_d);
-  law.flow = mps::MaterialLaw::Flow::curve;
-  law.curve = mps::TabulatedHardening({{0.0005, 62e6}, {0.2, 200e6}}, 124e9);
+  law.hardening = mps::CurveHardening({{0.0005, 62e6}, {0.2, 200e6}}, 124e9);
   return law;
 }
 
@@ -215,10 +214,9 @@ TEST(MaterialLaw, ElasticStepKeepsThePlasticState)
   const auto law = copper_law();
   double state[mps::plastic::size] = {1, 1, 1, 0, 0, 0, 0.01, 300.0, 2.0},
          trial[mps::plastic::size] = {};
-  Mat<3> F = Mat<3>::identity(), tau;
+  Mat<3> F = Mat<3>::identity();
   F.a[0][0] = 1.0001;
-  double W;
-  ASSERT_TRUE(mps::particle_stress<true>(law, F, state, trial, 1e-9, 1e-9, tau, W));
+  ASSERT_TRUE(mps::material_point<true>(law, F, state, trial, 1e-9, 1e-9).ok);
   EXPECT_EQ(trial[mps::plastic::alpha], state[mps::plastic::alpha]);
   EXPECT_EQ(trial[mps::plastic::temperature], 300.0);
   EXPECT_EQ(trial[mps::plastic::work], 2.0);
@@ -230,10 +228,9 @@ TEST(MaterialLaw, PlasticWorkHeatsByTheTaylorQuinneyFraction)
   const double V = 1e-9;
   double state[mps::plastic::size] = {1, 1, 1, 0, 0, 0, 0.0, 300.0, 0.0},
          trial[mps::plastic::size] = {};
-  Mat<3> F = Mat<3>::identity(), tau;
+  Mat<3> F = Mat<3>::identity();
   F.a[0][1] = 0.01; // shear well past yield
-  double W;
-  ASSERT_TRUE(mps::particle_stress<true>(law, F, state, trial, 1e-9, V, tau, W));
+  ASSERT_TRUE(mps::material_point<true>(law, F, state, trial, 1e-9, V).ok);
   const double dalpha = trial[mps::plastic::alpha];
   ASSERT_GT(dalpha, 0.0);
   const double work = trial[mps::plastic::work] / V; // per volume, sigma_y dalpha
@@ -250,10 +247,11 @@ TEST(MaterialLaw, PlasticWorkHeatsByTheTaylorQuinneyFraction)
 TEST(MaterialLaw, InstabilityFlagIsRaisedAndKept)
 {
   auto law = copper_law();
-  law.flow = mps::MaterialLaw::Flow::johnson_cook;
-  law.jc.p = {90e6, 292e6, 0.31, 0.025, 1.09, 1.0}; // OFHC copper, Johnson & Cook (1983)
-  law.jc.T_ref = 298.0;
-  law.jc.T_melt = 1356.0;
+  mps::JohnsonCookHardening jc;
+  jc.p = {90e6, 292e6, 0.31, 0.025, 1.09, 1.0}; // OFHC copper, Johnson & Cook (1983)
+  jc.T_ref = 298.0;
+  jc.T_melt = 1356.0;
+  law.hardening = jc;
   double state[mps::plastic::size] = {1, 1, 1, 0, 0, 0, 3.0, 700.0, 0.0, 0.0};
   double trial[mps::plastic::size] = {};
   law.heat(state, trial, 300e6, 1e-3, 1e-11, 1e-9); // rate 1e8 at alpha 3, 700 K: unstable

@@ -4,8 +4,8 @@
 // term against a central finite difference).
 #include "lattice.h"
 
-#include "kernel/hardening.h"
-#include "kernel/material_file.h"
+#include "kernel/material/hardening.h"
+#include "kernel/material/material_file.h"
 
 #include <gtest/gtest.h>
 
@@ -37,7 +37,7 @@ struct Flow {
   double sy, dsy;
 };
 
-Flow tabulated(const mps::TabulatedHardening &h, double a)
+Flow tabulated(const mps::CurveHardening &h, double a)
 {
   Flow f{};
   h.eval(a, f.sy, f.dsy);
@@ -57,16 +57,26 @@ mps::JohnsonCookHardening copper_jc()
 
 Flow jc(const mps::JohnsonCookHardening &h, double a, double rate, double T)
 {
+  // sigma_y(a) and its a-derivative at a constant rate and temperature
   Flow f{};
-  h.eval(a, rate, T, f.sy, f.dsy);
+  const double fr = h.rate_factor(rate) * h.thermal(T);
+  const double an = a > 0.0 ? std::pow(a, h.p.n) : 0.0;
+  f.sy = (h.p.A + h.p.B * an) * fr;
+  f.dsy = h.slope(a, an, fr);
   return f;
+}
+
+// sigma_y(a) at a constant rate and temperature
+void set(const mps::JohnsonCookHardening &h, double a, double rate, double T, double &sy)
+{
+  sy = jc(h, a, rate, T).sy;
 }
 
 Flow jc_increment(const mps::JohnsonCookHardening &h, double alpha_n, double da, double dt,
                   double T)
 {
   Flow f{};
-  h.eval_increment(alpha_n, da, dt, T, f.sy, f.dsy);
+  h.increment(alpha_n, dt, T)(da, f.sy, f.dsy);
   return f;
 }
 
@@ -77,7 +87,7 @@ Flow jc_increment(const mps::JohnsonCookHardening &h, double alpha_n, double da,
 
 TEST(Hardening, TabulatedYieldsAtTheFirstPoint)
 {
-  const mps::TabulatedHardening h(copper_curve(), youngs);
+  const mps::CurveHardening h(copper_curve(), youngs);
   const Flow f = tabulated(h, 0.0);
   report("tabulated sigma_y(0)", f.sy);
   EXPECT_EQ(f.sy, 75e6);
@@ -88,7 +98,7 @@ TEST(Hardening, TabulatedYieldsAtTheFirstPoint)
 TEST(Hardening, TabulatedPassesThroughEveryPointAtItsPlasticStrain)
 {
   const auto curve = copper_curve();
-  const mps::TabulatedHardening h(curve, youngs);
+  const mps::CurveHardening h(curve, youngs);
   for (std::size_t k = 0; k < curve.size(); ++k) {
     const double a = k == 0 ? 0.0 : plastic_strain(curve[k]);
     EXPECT_NEAR(h.alpha[k], a, 1e-15) << "point " << k;
@@ -101,7 +111,7 @@ TEST(Hardening, TabulatedPassesThroughEveryPointAtItsPlasticStrain)
 TEST(Hardening, TabulatedIsLinearBetweenPoints)
 {
   const auto curve = copper_curve();
-  const mps::TabulatedHardening h(curve, youngs);
+  const mps::CurveHardening h(curve, youngs);
   for (std::size_t k = 1; k < curve.size(); ++k) {
     const double a0 = k == 1 ? 0.0 : plastic_strain(curve[k - 1]);
     const double a1 = plastic_strain(curve[k]);
@@ -120,7 +130,7 @@ TEST(Hardening, TabulatedIsLinearBetweenPoints)
 TEST(Hardening, TabulatedIsFlatBeyondTheLastPoint)
 {
   const auto curve = copper_curve();
-  const mps::TabulatedHardening h(curve, youngs);
+  const mps::CurveHardening h(curve, youngs);
   const double last = plastic_strain(curve.back());
   for (double a : {last, last + 1e-9, last + 0.1, 10.0}) {
     const Flow f = tabulated(h, a);
@@ -128,7 +138,7 @@ TEST(Hardening, TabulatedIsFlatBeyondTheLastPoint)
     EXPECT_EQ(f.dsy, 0.0) << "alpha " << a;
   }
   // a single point is perfect plasticity
-  const mps::TabulatedHardening perfect({{75e6 / youngs, 75e6}}, youngs);
+  const mps::CurveHardening perfect({{75e6 / youngs, 75e6}}, youngs);
   for (double a : {0.0, 0.01, 1.0}) {
     const Flow f = tabulated(perfect, a);
     EXPECT_EQ(f.sy, 75e6);
@@ -199,7 +209,7 @@ TEST(Hardening, JohnsonCookTemperatureClipping)
   EXPECT_EQ(jc(cold, 0.1, 1.0, 2000.0).sy, jc(h, 0.1, 1.0, 298.0).sy);
 }
 
-// d sigma_y / d da of eval_increment, with the rate da / dt above and below rate0, against a
+// d sigma_y / d da of increment(), with the rate da / dt above and below rate0, against a
 // central difference (step 1e-5 da: truncation ~1e-10, round-off ~1e-10 relative).
 TEST(Hardening, JohnsonCookIncrementDerivativeMatchesFiniteDifference)
 {
@@ -230,7 +240,7 @@ TEST(Hardening, JohnsonCookIncrementDerivativeMatchesFiniteDifference)
     const double rate = c.dt > 0.0 ? c.da / c.dt : 0.0;
     EXPECT_EQ(f.sy, jc(h, c.alpha_n + c.da, rate, c.T).sy);
   }
-  report("JC eval_increment derivative worst relative error", worst);
+  report("JC increment derivative worst relative error", worst);
 }
 
 // The adiabatic tangent is d sigma/d alpha + d sigma/dT beta sigma / (rho c_p): checked against
@@ -242,15 +252,15 @@ TEST(AdiabaticTangent, MatchesFiniteDifferencesOfTheFlowStress)
   for (double a : {0.3, 2.0}) {
     for (double T : {400.0, 900.0}) {
       const double ea = 1e-6 * a, eT = 1e-3;
-      double sp, sm, d;
-      h.eval(a + ea, rate, T, sp, d);
-      h.eval(a - ea, rate, T, sm, d);
+      double sp, sm;
+      set(h, a + ea, rate, T, sp);
+      set(h, a - ea, rate, T, sm);
       const double dsda = (sp - sm) / (2 * ea);
-      h.eval(a, rate, T + eT, sp, d);
-      h.eval(a, rate, T - eT, sm, d);
+      set(h, a, rate, T + eT, sp);
+      set(h, a, rate, T - eT, sm);
       const double dsdT = (sp - sm) / (2 * eT);
       double s;
-      h.eval(a, rate, T, s, d);
+      set(h, a, rate, T, s);
       const double expect = dsda + dsdT * beta * s / rho_cp;
       EXPECT_NEAR(h.adiabatic_tangent(a, rate, T, beta, rho_cp), expect, 1e-5 * std::fabs(dsda))
           << "alpha " << a << " T " << T;
@@ -276,8 +286,8 @@ TEST(AdiabaticTangent, CopperLosesStabilityOnceAlongAnAdiabaticPath)
       T_onset = T;
     }
     stable = now;
-    double s, d;
-    h.eval(a, rate, T, s, d);
+    double s;
+    set(h, a, rate, T, s);
     T += beta * s * da / rho_cp;
     a += da;
   }

@@ -2,8 +2,8 @@
 // the reference state, objectivity, linearisation to Hooke's law, P = dW/dF, and inverted F.
 #include "lattice.h"
 
-#include "kernel/elastic.h"
-#include "kernel/hyperelastic.h"
+#include "kernel/material/elastic.h"
+#include "kernel/material/hyperelastic.h"
 
 #include <gtest/gtest.h>
 

@@ -5,10 +5,10 @@
 // and rejection of det F <= 0.
 #include "lattice.h"
 
-#include "kernel/hardening.h"
-#include "kernel/hyperelastic.h"
-#include "kernel/j2.h"
-#include "kernel/material_file.h"
+#include "kernel/material/hardening.h"
+#include "kernel/material/hyperelastic.h"
+#include "kernel/material/j2.h"
+#include "kernel/material/material_file.h"
 
 #include <gtest/gtest.h>
 
@@ -40,7 +40,7 @@ struct LinearLaw {
 };
 
 struct TabulatedLaw {
-  mps::TabulatedHardening h;
+  mps::CurveHardening h;
   void operator()(double alpha_n, double da, double &sy, double &dsy) const
   {
     h.eval(alpha_n + da, sy, dsy);
@@ -52,7 +52,7 @@ struct JohnsonCookLaw {
   double dt, T;
   void operator()(double alpha_n, double da, double &sy, double &dsy) const
   {
-    h.eval_increment(alpha_n, da, dt, T, sy, dsy);
+    h.increment(alpha_n, dt, T)(da, sy, dsy);
   }
 };
 
@@ -66,7 +66,7 @@ std::vector<mps::CurvePoint> copper_curve()
 
 TabulatedLaw tabulated()
 {
-  return {mps::TabulatedHardening(copper_curve(), youngs)};
+  return {mps::CurveHardening(copper_curve(), youngs)};
 }
 
 // OFHC copper Johnson-Cook constants, strain rate 1e3-1e4 /s (dt = 1e-6 s), 400 K.

@@ -1,7 +1,7 @@
 // Material-file parser: a valid two-material file, and every error with the file name and the
 // line it belongs to. Each error case edits one line of the valid file, so its line number is
 // the index it edits.
-#include "kernel/material_file.h"
+#include "kernel/material/material_file.h"
 
 #include <gtest/gtest.h>
 
@@ -95,20 +95,22 @@ TEST(MaterialFile, ValidFileParsesWithAllValues)
   EXPECT_EQ(cu.reference_temperature, 293);
   EXPECT_EQ(cu.tensile_strength, 220e6);
   EXPECT_EQ(cu.taylor_quinney, 0.85);
-  ASSERT_EQ(cu.curve.size(), 3u);
-  EXPECT_EQ(cu.curve[0].strain, 6.05e-4);
-  EXPECT_EQ(cu.curve[0].stress, 75e6);
-  EXPECT_EQ(cu.curve[1].strain, 0.05);
-  EXPECT_EQ(cu.curve[1].stress, 250e6);
-  EXPECT_EQ(cu.curve[2].strain, 0.3);
-  EXPECT_EQ(cu.curve[2].stress, 300e6);
-  ASSERT_TRUE(cu.has_johnson_cook);
-  EXPECT_EQ(cu.jc.A, 90e6);
-  EXPECT_EQ(cu.jc.B, 292e6);
-  EXPECT_EQ(cu.jc.n, 0.31);
-  EXPECT_EQ(cu.jc.C, 0.025);
-  EXPECT_EQ(cu.jc.m, 1.09);
-  EXPECT_EQ(cu.jc.rate0, 1.0);
+  const auto &curve = cu.data<mps::CurveHardening>().points;
+  ASSERT_EQ(curve.size(), 3u);
+  EXPECT_EQ(curve[0].strain, 6.05e-4);
+  EXPECT_EQ(curve[0].stress, 75e6);
+  EXPECT_EQ(curve[1].strain, 0.05);
+  EXPECT_EQ(curve[1].stress, 250e6);
+  EXPECT_EQ(curve[2].strain, 0.3);
+  EXPECT_EQ(curve[2].stress, 300e6);
+  ASSERT_TRUE(cu.data<mps::JohnsonCookHardening>().given());
+  const auto &jc = cu.data<mps::JohnsonCookHardening>().p;
+  EXPECT_EQ(jc.A, 90e6);
+  EXPECT_EQ(jc.B, 292e6);
+  EXPECT_EQ(jc.n, 0.31);
+  EXPECT_EQ(jc.C, 0.025);
+  EXPECT_EQ(jc.m, 1.09);
+  EXPECT_EQ(jc.rate0, 1.0);
 
   const auto &ti = m[1];
   EXPECT_EQ(ti.name, "CP_Ti");
@@ -120,8 +122,9 @@ TEST(MaterialFile, ValidFileParsesWithAllValues)
   EXPECT_EQ(ti.specific_heat, 0);
   EXPECT_EQ(ti.reference_temperature, 298.0);
   EXPECT_EQ(ti.taylor_quinney, 0.9);
-  EXPECT_TRUE(ti.curve.empty());
-  EXPECT_FALSE(ti.has_johnson_cook);
+  EXPECT_TRUE(ti.data<mps::CurveHardening>().points.empty());
+  EXPECT_FALSE(ti.data<mps::JohnsonCookHardening>().given());
+  EXPECT_TRUE(mps::Hardening::given(ti.hardening_data).empty());
 }
 
 // The narrowest statement of the name bug: a material name is a word, not a number.

@@ -5,7 +5,7 @@
 //   symmetric interior neighbourhoods; the corrected forms are exact everywhere.
 #include "lattice.h"
 
-#include "kernel/operators.h"
+#include "operators.h"
 
 #include <gtest/gtest.h>
 

@@ -6,8 +6,8 @@
 // momentum conservation, and the anisotropy of the square lattice.
 #include "lattice.h"
 
-#include "kernel/elastic.h"
-#include "kernel/pairwise.h"
+#include "kernel/material/elastic.h"
+#include "kernel/discretisation/pairwise.h"
 
 #include <gtest/gtest.h>
 

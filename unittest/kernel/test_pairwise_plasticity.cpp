@@ -3,17 +3,17 @@
 // bond update the pair style applies, p_ij += delta (e_ij - p_ij): no plastic flow below the
 // flow stress, and the equivalent stress is the uniaxial stress in d dimensions; a plastic
 // return lands on the hardening curve for tabulated, linear, perfect and Johnson-Cook flow;
-// against TabulatedHardening target by target, and against J2's radial return in 3D; the
+// against CurveHardening target by target, and against J2's radial return in 3D; the
 // weighted sum of the bond plastic extensions stays zero and the return is radial bond by bond;
 // a load-unload-reload-reverse cycle (monotone plastic strain, elastic unloading with the initial
 // modulus, memory of the flow stress), symmetry between tension and compression, and
 // step-size independence under proportional loading.
 #include "lattice.h"
 
-#include "kernel/hardening.h"
-#include "kernel/j2.h"
-#include "kernel/material_file.h"
-#include "kernel/pairwise_plasticity.h"
+#include "kernel/material/hardening.h"
+#include "kernel/material/j2.h"
+#include "kernel/material/material_file.h"
+#include "kernel/material/pairwise_plasticity.h"
 
 #include <gtest/gtest.h>
 
@@ -61,14 +61,14 @@ std::vector<mps::CurvePoint> copper_curve()
 
 // As the pair style evaluates the curve: h.eval(alpha_n + da).
 struct TabulatedLaw {
-  mps::TabulatedHardening h{copper_curve(), youngs};
+  mps::CurveHardening h{copper_curve(), youngs};
   void operator()(double alpha_n, double da, double &sy, double &dsy) const
   {
     h.eval(alpha_n + da, sy, dsy);
   }
 };
 
-// As the pair style evaluates Johnson-Cook: eval_increment(alpha_n, da, dt, T).
+// As the pair style evaluates Johnson-Cook: increment(alpha_n, dt, T)(da).
 struct JohnsonCookLaw {
   mps::JohnsonCookHardening h;
   double dt = 1e-7, T = 400.0;
@@ -80,7 +80,7 @@ struct JohnsonCookLaw {
   }
   void operator()(double alpha_n, double da, double &sy, double &dsy) const
   {
-    h.eval_increment(alpha_n, da, dt, T, sy, dsy);
+    h.increment(alpha_n, dt, T)(da, sy, dsy);
   }
 };
 
@@ -434,7 +434,7 @@ TEST(PairwisePlasticity, ReturnLandsOnTheCurveJohnsonCook)
 TEST(PairwisePlasticity, ReturnInvertsTheTabulatedCurve)
 {
   const TabulatedLaw law;
-  const mps::TabulatedHardening &curve = law.h;
+  const mps::CurveHardening &curve = law.h;
   std::vector<double> starts = {0.0, 0.5 * curve.alpha[1], curve.alpha[2], 0.07};
   std::vector<double> targets;
   for (std::size_t k = 1; k < curve.alpha.size(); ++k) {

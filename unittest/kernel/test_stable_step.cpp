@@ -1,9 +1,9 @@
-// The time-step limit of a deformed particle (src/kernel/stable_step.h): the smallest principal
+// The time-step limit of a deformed particle (src/kernel/discretisation/stable_step.h): the smallest principal
 // stretch from C = F^T F against F built from known stretches and rotations, the Gershgorin
 // shortcut never above the exact value, and the running minimum independent of the order in
 // which particles are offered (ties to the lowest ID) and equal to a brute-force minimum.
 
-#include "kernel/stable_step.h"
+#include "kernel/discretisation/stable_step.h"
 
 #include <gtest/gtest.h>
 

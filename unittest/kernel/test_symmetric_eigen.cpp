@@ -3,7 +3,7 @@
 // on the matrices the J2 return meets: b_e = F C_p^-1 F^T near I (elastic strains 1e-8..1e-2),
 // large strains, and exactly or nearly repeated eigenvalues (uniaxial and isotropic states).
 
-#include "kernel/symmetric_eigen.h"
+#include "kernel/math/symmetric_eigen.h"
 
 #include <gtest/gtest.h>
 

@@ -8,10 +8,10 @@
 // and angular momentum, and the affine (patch) test.
 #include "lattice.h"
 
-#include "kernel/elastic.h"
-#include "kernel/hyperelastic.h"
-#include "kernel/operators.h"
-#include "kernel/tensor.h"
+#include "kernel/material/elastic.h"
+#include "kernel/material/hyperelastic.h"
+#include "operators.h"
+#include "kernel/discretisation/tensor.h"
 
 #include <gtest/gtest.h>
 

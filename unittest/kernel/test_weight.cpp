@@ -1,5 +1,5 @@
 // Weight functions: values, support, positivity and monotonic decrease, for both kinds.
-#include "kernel/weight.h"
+#include "kernel/discretisation/weight.h"
 
 #include <gtest/gtest.h>
 

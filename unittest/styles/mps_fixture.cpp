@@ -141,10 +141,15 @@ std::string num(double v)
 
 void MPSStyleTest::open(const std::string &logfile)
 {
+  open_on(MPI_COMM_WORLD, logfile);
+}
+
+void MPSStyleTest::open_on(MPI_Comm comm, const std::string &logfile)
+{
   close();
   LAMMPS::argv args = {"test_mps_styles", "-log", logfile,  "-echo", "none",
                        "-screen",         "none", "-nocite"};
-  lmp = new LAMMPS(args, MPI_COMM_WORLD);
+  lmp = new LAMMPS(args, comm);
 }
 
 void MPSStyleTest::close()
@@ -186,6 +191,14 @@ std::string MPSStyleTest::copper()
 // one plane by 0.5 length units before reducing it, which changes the bins.)
 void MPSStyleTest::make_block(int dim, int nx, int ny, int nz, const std::string &boundary)
 {
+  const std::string data = block_data(dim, nx, ny, nz);
+  read_block(data, dim, boundary);
+  remove_file(data);
+  temporary_files.pop_back();
+}
+
+std::string MPSStyleTest::block_data(int dim, int nx, int ny, int nz)
+{
   const int mx = nx + 1, my = ny + 1, mz = dim == 2 ? 1 : nz + 1;
   std::string text = "LAMMPS data file: block of the mps style tests\n\n";
   text += std::to_string(mx * my * mz) + " atoms\n" + std::to_string(ntypes) + " atom types\n\n";
@@ -202,13 +215,17 @@ void MPSStyleTest::make_block(int dim, int nx, int ny, int nz, const std::string
       for (int i = 0; i < mx; i++)
         text += std::to_string(++id) + " 1 " + num(i * L0) + " " + num(j * L0) + " " + num(k * L0) +
                 "\n";
-  const std::string data = temp_path("block.data");
-  write_text_file(data, text);
+  temporary_files.push_back(temp_path("block.data"));
+  write_text_file(temporary_files.back(), text);
+  return temporary_files.back();
+}
+
+void MPSStyleTest::read_block(const std::string &data, int dim, const std::string &boundary)
+{
   commands({"units " + units, "dimension " + std::to_string(dim), "boundary " + boundary,
             "atom_style atomic"});
   if (atom_map) command("atom_modify map array");
   command("read_data " + data);
-  remove_file(data);
 }
 
 void MPSStyleTest::make_2d_block(int nx, int ny, const std::string &boundary)

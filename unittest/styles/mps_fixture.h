@@ -7,6 +7,8 @@
 #include "lammps.h"
 #include "lmptype.h"
 
+#include <mpi.h>
+
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 
@@ -52,7 +54,11 @@ class MPSStyleTest : public ::testing::Test {
   void TearDown() override;
 
   // A fresh instance ("-log <logfile> -screen none"); the previous one, if any, is deleted.
+  // open_on: on another communicator (MPI_COMM_SELF: each rank runs the deck on its own, to
+  // compare with the instance on all ranks); its commands must not use the collective helpers
+  // (make_block, material_file, positions, ...), which act on MPI_COMM_WORLD.
   void open(const std::string &logfile = "none");
+  void open_on(MPI_Comm comm, const std::string &logfile = "none");
   void close();
 
   void command(const std::string &line);
@@ -70,6 +76,10 @@ class MPSStyleTest : public ::testing::Test {
   void make_2d_block(int nx, int ny, const std::string &boundary = "s s p");
   void make_3d_block(int nx, int ny, int nz, const std::string &boundary = "s s s");
   void make_block(int dim, int nx, int ny, int nz, const std::string &boundary);
+  // the data file of such a block (written on rank 0, kept until the test ends), and the
+  // commands that read it into the instance (collective on the instance's ranks only)
+  std::string block_data(int dim, int nx, int ny, int nz);
+  void read_block(const std::string &data, int dim, const std::string &boundary);
   // options of the blocks made after they are set
   std::string units = "si";
   bool atom_map = true; // atom_modify map array

@@ -81,6 +81,11 @@ TEST_F(MPSHeatBonding, CriterionArguments)
                       command("pair_coeff 1 2 contact adhesion 1e8 strain -0.1"));
   EXPECT_LAMMPS_ERROR("pair_coeff contact adhesion strength must be >= 0",
                       command("pair_coeff 1 2 contact adhesion -5"));
+  EXPECT_LAMMPS_ERROR("Unknown pair_coeff contact normal law 'hertz': use penalty or hooke",
+                      command("pair_coeff 1 2 contact normal hertz"));
+  EXPECT_LAMMPS_ERROR("pair_coeff contact keyword 'normal' needs a law: penalty or hooke",
+                      command("pair_coeff 1 2 contact normal"));
+  EXPECT_NO_THROW(command("pair_coeff 1 2 contact normal hooke adhesion 1e8 strain 0.3"));
   // every form parses: a bare number (the bonding strain), the keywords, tensile, the default
   for (const char *rule : {"1e8 0.3", "1e8 strain 0.3", "1e8 temperature 0.5", "1e8 instability",
                            "tensile", "tensile bond_range 0.5", "1e8"})
@@ -95,7 +100,8 @@ TEST_F(MPSHeatBonding, CriteriaNeedTheirMaterialData)
   two_bodies(file + " CuCurve");
   commands({"pair_coeff 1 2 contact adhesion 1e8", "fix plast all mps/plastic"});
   EXPECT_LAMMPS_ERROR("pair_coeff 1 2 contact adhesion instability: material CuCurve \\(file "
-                      ".*curve_copper.mps, line 1\\) of type 1 needs Johnson-Cook hardening",
+                      ".*curve_copper.mps, line 1\\) of type 1 needs a hardening law that "
+                      "softens with the temperature \\(johnson_cook\\)",
                       command("run 0"));
   command("pair_coeff 1 2 contact adhesion tensile strain 0.3");
   EXPECT_LAMMPS_ERROR("pair_coeff 1 2 contact adhesion tensile: material CuCurve has no "
@@ -107,6 +113,32 @@ TEST_F(MPSHeatBonding, CriteriaNeedTheirMaterialData)
                       command("run 0"));
   command("pair_coeff 1 2 contact adhesion 1e8 strain 0.3");
   EXPECT_NO_THROW(command("run 0"));
+}
+
+// The normal law of contact by keyword: two bodies pressed 0.2 l0 into each other; an interface
+// particle's only touching partner pushes it with k d_c (d_c / r - 1) = 0.25 k l0 (penalty, the
+// default) or k (d_c - r) = 0.2 k l0 (hooke), and the log names the law.
+TEST_F(MPSHeatBonding, NormalLawByKeyword)
+{
+  const std::string log = temp_path("normal.log");
+  double fx[2];
+  int k = 0;
+  for (const char *law : {"penalty", "hooke"}) {
+    open(log);
+    load_plugin();
+    two_bodies(copper());
+    commands({"group right type 2", "displace_atoms right move " + num(-0.2 * L0) + " 0 0",
+              std::string("pair_coeff 1 2 contact normal ") + law, "run 0"});
+    fx[k++] = forces()[3][0]; // atom 4 at (3 l0, 0): its partner of the other body at 3.8 l0
+    close();
+    const std::string text = read_text_file(log);
+    EXPECT_EQ(text.find("contact 1 2: normal hooke, distance") != std::string::npos,
+              std::string(law) == "hooke")
+        << law;
+  }
+  remove_file(log);
+  ASSERT_LT(fx[0], 0.0);
+  EXPECT_NEAR(fx[0] / fx[1], 1.25, 1e-12);
 }
 
 // Copper's Johnson-Cook set passes the instability check (potentials/copper.mps).

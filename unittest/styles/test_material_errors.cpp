@@ -149,10 +149,10 @@ TEST_F(MPSMaterialFileErrors, TruncatedFile)
   EXPECT_LAMMPS_ERROR("Material file error: " + whole +
                           ":6: material 'Cu_OFHC' is not closed by 'end' \\(truncated file\\?\\)",
                       command("pair_coeff 1 1 " + whole + " Cu_OFHC"));
-  // "curve 0.021" on line 21: the cut leaves one value of two
+  // "curve 0.021" on line 22: the cut leaves one value of two
   const auto half = material_file("cut_value.mps", full.substr(0, cut + 13));
   EXPECT_LAMMPS_ERROR("Material file error: " + half +
-                          ":21: keyword 'curve' takes 2 value\\(s\\), found 1",
+                          ":22: keyword 'curve' takes 2 value\\(s\\), found 1",
                       command("pair_coeff 1 1 " + half + " Cu_OFHC"));
   // nothing left but the header comments
   const auto header = material_file("cut_header.mps", full.substr(0, full.find("material")));
@@ -352,8 +352,8 @@ TEST_F(MPSDeckInputErrors, FixPlasticMaterialWithoutHardening)
   command("pair_style mps/elastoplastic tensor plane_strain");
   command("pair_coeff * * " + potential("gray_plate.mps gray_plate"));
   command("fix plastic all mps/plastic");
-  EXPECT_LAMMPS_ERROR("fix mps/plastic: material 'gray_plate' has neither a 'curve' nor a "
-                      "'johnson_cook' line",
+  EXPECT_LAMMPS_ERROR("fix mps/plastic: material 'gray_plate' \\(file .*gray_plate.mps, line 5\\) "
+                      "gives no hardening law: add the lines of one of curve or johnson_cook",
                       command("run 0"));
 }
 
@@ -363,9 +363,52 @@ TEST_F(MPSDeckInputErrors, FixPlasticJohnsonCookMissing)
   command("pair_style mps/elastoplastic tensor plane_strain");
   command("pair_coeff * * " + potential("titanium.mps Ti_grade2"));
   command("fix plastic all mps/plastic hardening johnson_cook");
-  EXPECT_LAMMPS_ERROR("fix mps/plastic hardening johnson_cook: material 'Ti_grade2' has no "
-                      "johnson_cook line",
+  EXPECT_LAMMPS_ERROR("fix mps/plastic hardening johnson_cook: material 'Ti_grade2' \\(file "
+                      ".*titanium.mps, line 8\\) has no johnson_cook data",
                       command("run 0"));
+}
+
+// The hardening law is the material's: a block that gives several laws names one ('hardening'),
+// or fix mps/plastic names one for all; without either the run stops, naming the laws.
+TEST_F(MPSDeckInputErrors, FixPlasticNeedsAChoiceAmongSeveralLaws)
+{
+  const std::string text = "material Cu2\n density 8960\n youngs_modulus 124e9\n"
+                           " poisson_ratio 0.34\n melting_temperature 1356\n"
+                           " curve 6.05e-4 75e6\n curve 0.3 300e6\n"
+                           " johnson_cook 90e6 292e6 0.31 0.025 1.09 1.0\nend\n";
+  const auto file = material_file("two_laws.mps", text);
+  make_2d_block(6, 6);
+  command("pair_style mps/elastoplastic tensor plane_strain");
+  command("pair_coeff * * " + file + " Cu2");
+  command("fix plastic all mps/plastic");
+  EXPECT_LAMMPS_ERROR("fix mps/plastic: material 'Cu2' \\(file .*two_laws.mps, line 1\\) gives the "
+                      "data of several hardening laws \\(curve, johnson_cook\\): choose one with "
+                      "'hardening NAME' in its block, or for every material with 'fix "
+                      "mps/plastic hardening NAME'",
+                      command("run 0"));
+  command("fix plastic all mps/plastic hardening curve");
+  EXPECT_NO_THROW(command("run 0"));
+}
+
+// The law in the log: the material file's choice (potentials/copper.mps names johnson_cook),
+// the fix's override.
+TEST_F(MPSDeckInputErrors, TheMaterialFileChoosesTheLaw)
+{
+  const std::string log = temp_path("law.log");
+  open(log);
+  load_plugin();
+  make_2d_block(6, 6);
+  set_pair("tensor plane_strain");
+  commands({"fix plastic all mps/plastic", "run 0", "fix plastic all mps/plastic hardening curve",
+            "run 0"});
+  close();
+  const std::string text = read_text_file(log);
+  remove_file(log);
+  const auto jc = text.find("J2 plasticity, Johnson-Cook A 9e+07");
+  const auto curve = text.find("J2 plasticity, tabulated hardening from 9 curve points");
+  ASSERT_NE(jc, std::string::npos);
+  ASSERT_NE(curve, std::string::npos);
+  EXPECT_LT(jc, curve);
 }
 
 TEST_F(MPSDeckInputErrors, ComputeStrainBeforeThePairStyle)

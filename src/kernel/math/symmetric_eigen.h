@@ -8,7 +8,7 @@
 // isotropic functions V f(lambda) V^T are accurate.
 #pragma once
 
-#include "small_matrix.h"
+#include "kernel/math/small_matrix.h"
 
 #include <cmath>
 

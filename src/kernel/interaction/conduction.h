@@ -11,7 +11,7 @@
 // the heat exchanged sums to zero to round-off.
 #pragma once
 
-#include "weight.h"
+#include "kernel/discretisation/weight.h"
 
 #include <cmath>
 

@@ -1,11 +1,12 @@
-// Discrete MPS operators on one particle's neighbourhood, given the pair vectors X_ij, the
-// weights w_ij and field differences. The plain MPS forms (coefficient d/n0, not the paper's
-// 2d/n0) are exact on linear fields only where sum_j w X (x) X / |X|^2 = (n0/d) I, i.e. on a
-// symmetric interior neighbourhood; the corrected forms use A = (sum_j w X (x) X)^-1 and are
-// exact on linear fields for every non-degenerate neighbourhood.
+// Reference MPS operators, for the tests: discrete MPS operators on one particle's
+// neighbourhood, given the pair vectors X_ij, the weights w_ij and field differences. The
+// plain MPS forms (coefficient d/n0, not the paper's 2d/n0) are exact on linear fields only where
+// sum_j w X (x) X / |X|^2 = (n0/d) I, i.e. on a symmetric interior neighbourhood; the corrected
+// forms use A = (sum_j w X (x) X)^-1 and are exact on linear fields for every non-degenerate
+// neighbourhood.
 #pragma once
 
-#include "small_matrix.h"
+#include "kernel/math/small_matrix.h"
 
 #include <cstddef>
 

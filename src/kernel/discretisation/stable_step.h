@@ -6,7 +6,7 @@
 // its spacing needs a third of the step. lambda_min^2 is the smallest eigenvalue of C = F^T F.
 #pragma once
 
-#include "small_matrix.h"
+#include "kernel/math/small_matrix.h"
 
 #include <cmath>
 

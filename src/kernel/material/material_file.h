@@ -7,11 +7,16 @@
 //     poisson_ratio         0.34
 //     curve                 6.05e-4 75e6   # points of the uniaxial stress-strain curve
 //     johnson_cook          90e6 292e6 0.31 0.025 1.09 1.0   # A B n C m rate0
+//     hardening             johnson_cook   # the law, when the block gives data of several
 //   end
 //
+// The lines of the hardening laws are read by the laws themselves (hardening.h).
 // Parsing is pure (text in, structs out) so it can be unit-tested and fuzzed without LAMMPS;
 // every error carries the line number.
 #pragma once
+
+#include "kernel/material/hardening.h"
+#include "kernel/material/material_constants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -23,25 +28,19 @@
 
 namespace mps {
 
-struct CurvePoint {
-  double strain, stress;
-};
-
-struct JohnsonCook {
-  double A = 0, B = 0, n = 1, C = 0, m = 1, rate0 = 1;
-};
-
-struct Material {
+struct Material : MaterialConstants {
   std::string name;
-  std::string file; // the material file it was read from
-  int line = 0;     // line of the "material" keyword
-  double density = 0, youngs = 0, poisson = -1;
-  double specific_heat = 0, melting_temperature = 0, reference_temperature = 298.0;
-  double tensile_strength = 0, taylor_quinney = 0.9;
-  double thermal_conductivity = 0; // W/(m K); 0: not given (fix mps/heat needs it)
-  std::vector<CurvePoint> curve;   // total strain, true stress; (0,0) implied
-  bool has_johnson_cook = false;
-  JohnsonCook jc;
+  std::string file;               // the material file it was read from
+  int line = 0;                   // line of the "material" keyword
+  Hardening::Data hardening_data; // what the block gives of each hardening law
+  std::string hardening;          // the law its 'hardening' line names ("": none)
+  int hardening_line = 0;
+
+  // the data of hardening law L (e.g. data<CurveHardening>().points)
+  template <class L> const typename L::Data &data() const
+  {
+    return std::get<typename L::Data>(hardening_data);
+  }
 };
 
 class MaterialFileError : public std::runtime_error {
@@ -109,17 +108,13 @@ inline std::vector<Material> parse_material_file(const std::string &text, const 
     if (w.empty()) continue;
     const std::string &key = w[0];
     std::vector<double> v;
-    for (size_t i = 1; i < w.size() && key != "material"; ++i) {
+    for (size_t i = 1; i < w.size() && key != "material" && key != "hardening"; ++i) {
       double x;
       if (!detail::parse_number(w[i], x))
         fail("value '" + w[i] + "' of keyword '" + key + "' is not a number");
       v.push_back(x);
     }
-    auto want = [&](size_t n) {
-      if (v.size() != n)
-        fail("keyword '" + key + "' takes " + std::to_string(n) + " value(s), found " +
-             std::to_string(v.size()));
-    };
+    auto want = [&](size_t n) { expect_values(key, v, n, fail); };
 
     if (key == "material") {
       if (cur) fail("material '" + cur->name + "' is not closed by 'end' before a new one");
@@ -134,7 +129,13 @@ inline std::vector<Material> parse_material_file(const std::string &text, const 
       continue;
     }
     if (!cur) fail("keyword '" + key + "' outside a 'material ... end' block");
-    if (key == "end") {
+    if (key == "hardening") {
+      if (w.size() != 2) fail("'hardening' takes one law: " + Hardening::choices());
+      if (!Hardening::known(w[1]))
+        fail("unknown hardening law '" + w[1] + "': use " + Hardening::choices());
+      cur->hardening = w[1];
+      cur->hardening_line = lineno;
+    } else if (key == "end") {
       if (w.size() != 1) fail("'end' takes no value");
       if (cur->density <= 0) fail("material '" + cur->name + "' has no positive density");
       if (cur->youngs <= 0) fail("material '" + cur->name + "' has no positive youngs_modulus");
@@ -176,22 +177,7 @@ inline std::vector<Material> parse_material_file(const std::string &text, const 
       want(1);
       if (v[0] < 0 || v[0] > 1) fail("taylor_quinney must lie in [0, 1]");
       cur->taylor_quinney = v[0];
-    } else if (key == "curve") {
-      want(2);
-      if (v[0] <= 0 || v[1] <= 0) fail("curve points must have positive strain and stress");
-      if (!cur->curve.empty()) {
-        const CurvePoint &p = cur->curve.back();
-        if (v[0] <= p.strain) fail("curve strains must increase strictly");
-        if (v[1] < p.stress) fail("curve stress falls below the previous point's");
-      }
-      cur->curve.push_back({v[0], v[1]});
-    } else if (key == "johnson_cook") {
-      want(6);
-      if (v[0] <= 0 || v[1] < 0 || v[2] <= 0 || v[3] < 0 || v[4] <= 0 || v[5] <= 0)
-        fail("johnson_cook needs A > 0, B >= 0, n > 0, C >= 0, m > 0, rate0 > 0");
-      cur->has_johnson_cook = true;
-      cur->jc = {v[0], v[1], v[2], v[3], v[4], v[5]};
-    } else {
+    } else if (!Hardening::read(key, v, cur->hardening_data, fail)) {
       fail("unknown keyword '" + key + "'");
     }
   }
@@ -199,14 +185,14 @@ inline std::vector<Material> parse_material_file(const std::string &text, const 
     lineno = cur->line;
     fail("material '" + cur->name + "' is not closed by 'end' (truncated file?)");
   }
-  // The curve starts on the elastic line: its first point must satisfy stress = E strain.
+  // each law's data as a whole (the curve starts on the elastic line), and the law a block names
   for (const auto &m : out) {
-    if (m.curve.empty()) continue;
-    const double e1 = m.curve[0].stress / m.curve[0].strain;
-    if (std::fabs(e1 - m.youngs) > 0.01 * m.youngs) {
-      lineno = m.line;
-      fail("the first curve point of '" + m.name + "' is not on the elastic line (slope " +
-           std::to_string(e1) + " vs youngs_modulus " + std::to_string(m.youngs) + ")");
+    lineno = m.line;
+    Hardening::check(m.name, m.hardening_data, m, fail);
+    if (!m.hardening.empty() && !Hardening::gives(m.hardening_data, m.hardening)) {
+      lineno = m.hardening_line;
+      fail("material '" + m.name + "' names hardening " + m.hardening + " but gives no " +
+           m.hardening + " data");
     }
   }
   if (out.empty()) {

@@ -7,7 +7,7 @@
 // are truncated where the next term falls below 1e-17, so the usual b_e needs three terms.
 #pragma once
 
-#include "small_matrix.h"
+#include "kernel/math/small_matrix.h"
 
 #include <cmath>
 

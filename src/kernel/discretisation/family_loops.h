@@ -4,9 +4,9 @@
 // pair style keeps it in atom-ID order: bitwise the same on any decomposition).
 #pragma once
 
-#include "pairwise.h"
-#include "small_matrix.h"
-#include "tensor.h"
+#include "kernel/discretisation/pairwise.h"
+#include "kernel/math/small_matrix.h"
+#include "kernel/discretisation/tensor.h"
 
 #include <cmath>
 

@@ -6,7 +6,7 @@
 // compression (W -> infinity as J -> 0), unlike St. Venant-Kirchhoff.
 #pragma once
 
-#include "small_matrix.h"
+#include "kernel/math/small_matrix.h"
 
 #include <cmath>
 

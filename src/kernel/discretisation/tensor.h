@@ -10,7 +10,7 @@
 // k_i = alpha mu V_i / sum_j w_ij |X_ij|^2 makes alpha the ratio of hourglass to shear stiffness.
 #pragma once
 
-#include "small_matrix.h"
+#include "kernel/math/small_matrix.h"
 
 namespace mps {
 

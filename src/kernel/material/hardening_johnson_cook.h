@@ -1,54 +1,66 @@
-// Isotropic hardening laws: flow stress sigma_y as a function of the equivalent plastic strain
-// alpha, its rate and the temperature. Chosen once per material; the return mapping calls
-// flow_stress() and its alpha-derivative.
+// Johnson & Cook (1983) hardening, material-file line 'johnson_cook A B n C m rate0':
+//   sigma_y = (A + B alpha^n) (1 + C ln(rate/rate0)) (1 - T*^m),
+// T* = (T - T_ref) / (T_m - T_ref) clipped to [0, 1] (T_ref and T_m from the material's
+// reference_temperature and melting_temperature); rates below rate0 count as rate0.
 #pragma once
 
-#include "material_file.h"
+#include "kernel/material/material_constants.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <vector>
 
 namespace mps {
 
-// The measured stress-strain curve as hardening: point k (total strain eps_k, stress s_k) sits
-// at plastic strain eps_k - s_k / E; sigma_y is piecewise linear between points and flat
-// beyond the last one. The first point lies on the elastic line, so it is the yield point.
-struct TabulatedHardening {
-  std::vector<double> alpha, sigma;
-
-  TabulatedHardening() = default;
-  TabulatedHardening(const std::vector<CurvePoint> &curve, double youngs)
-  {
-    for (const auto &p : curve) {
-      alpha.push_back(std::max(0.0, p.strain - p.stress / youngs));
-      sigma.push_back(p.stress);
-    }
-    alpha[0] = 0.0;
-  }
-
-  // flow stress and d sigma_y / d alpha
-  void eval(double a, double &sy, double &dsy) const
-  {
-    const size_t n = alpha.size();
-    if (n == 1 || a >= alpha[n - 1]) {
-      sy = sigma[n - 1];
-      dsy = 0.0;
-      return;
-    }
-    size_t k = std::upper_bound(alpha.begin(), alpha.end(), a) - alpha.begin();
-    k = std::max<size_t>(k, 1);
-    const double da = alpha[k] - alpha[k - 1];
-    dsy = da > 0.0 ? (sigma[k] - sigma[k - 1]) / da : 0.0;
-    sy = sigma[k - 1] + dsy * (a - alpha[k - 1]);
-  }
+struct JohnsonCook {
+  double A = 0, B = 0, n = 1, C = 0, m = 1, rate0 = 1;
 };
 
-// Johnson & Cook (1983): sigma_y = (A + B alpha^n) (1 + C ln(rate/rate0)) (1 - T*^m),
-// T* = (T - T_ref) / (T_m - T_ref) clipped to [0, 1]; rates below rate0 count as rate0.
 struct JohnsonCookHardening {
+  static constexpr const char *name = "johnson_cook";
+  static constexpr bool thermal_softening = true;
+
+  struct Data {
+    JohnsonCook p;
+    bool set = false;
+    bool given() const { return set; }
+  };
+  template <class Fail>
+  static bool read(const std::string &key, const std::vector<double> &v, Data &d, Fail &&fail)
+  {
+    if (key != "johnson_cook") return false;
+    expect_values(key, v, 6, fail);
+    if (v[0] <= 0 || v[1] < 0 || v[2] <= 0 || v[3] < 0 || v[4] <= 0 || v[5] <= 0)
+      fail("johnson_cook needs A > 0, B >= 0, n > 0, C >= 0, m > 0, rate0 > 0");
+    d.p = {v[0], v[1], v[2], v[3], v[4], v[5]};
+    d.set = true;
+    return true;
+  }
+  template <class Fail>
+  static void check(const std::string &, const Data &, const MaterialConstants &, Fail &&)
+  {
+  }
+
   JohnsonCook p;
   double T_ref = 298.0, T_melt = 0.0;
+
+  JohnsonCookHardening() = default;
+  JohnsonCookHardening(const Data &d, const MaterialConstants &c)
+      : p(d.p), T_ref(c.reference_temperature), T_melt(c.melting_temperature)
+  {
+  }
+
+  std::string describe(const MaterialConstants &c) const
+  {
+    char s[256];
+    std::snprintf(s, sizeof(s),
+                  "Johnson-Cook A %.6g B %.6g n %.6g C %.6g m %.6g rate0 %.6g T_ref %.6g T_melt "
+                  "%.6g, Taylor-Quinney %.3g",
+                  p.A, p.B, p.n, p.C, p.m, p.rate0, T_ref, T_melt, c.taylor_quinney);
+    return s;
+  }
 
   double thermal(double T) const
   {
@@ -82,17 +94,6 @@ struct JohnsonCookHardening {
   Increment increment(double alpha_n, double dt, double T) const
   {
     return {*this, alpha_n, dt, thermal(T)};
-  }
-  void eval_increment(double alpha_n, double da, double dt, double T, double &sy, double &dsy) const
-  {
-    increment(alpha_n, dt, T)(da, sy, dsy);
-  }
-  void eval(double a, double rate, double T, double &sy, double &dsy) const
-  {
-    const double fr = rate_factor(rate) * thermal(T);
-    const double an = a > 0.0 ? std::pow(a, p.n) : 0.0;
-    sy = (p.A + p.B * an) * fr;
-    dsy = slope(a, an, fr);
   }
   // The adiabatic tangent of Grujicic et al. (Mater. Des. 25 (2004) 681): d sigma_y / d alpha at
   // constant rate plus d sigma_y / dT times the heating per unit strain, beta sigma_y / (rho c_p).

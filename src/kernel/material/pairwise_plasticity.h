@@ -9,7 +9,7 @@
 // forces stay local. The scalar equation is that of J2 with h = 2 d / (d-1) mu.
 #pragma once
 
-#include "j2.h"
+#include "kernel/material/j2.h"
 
 #include <cmath>
 #include <cstddef>

@@ -12,9 +12,9 @@
 // result to round-off.
 #pragma once
 
-#include "matrix_functions.h"
-#include "small_matrix.h"
-#include "symmetric_eigen.h"
+#include "kernel/math/matrix_functions.h"
+#include "kernel/math/small_matrix.h"
+#include "kernel/math/symmetric_eigen.h"
 
 #include <cmath>
 

@@ -6,7 +6,7 @@
 // and trial.
 #pragma once
 
-#include "small_matrix.h"
+#include "kernel/math/small_matrix.h"
 
 namespace mps {
 

@@ -1,0 +1,188 @@
+/* ----------------------------------------------------------------------
+   lammps-mps: MPS elastic-plastic solids for LAMMPS
+------------------------------------------------------------------------- */
+
+#include "mps_reference_update.h"
+
+#include "fix_mps_reference.h"
+#include "mps_bodies.h"
+#include "mps_collective.h"
+#include "mps_families.h"
+#include "mps_formulation.h"
+#include "mps_step_estimator.h"
+
+#include "kernel/discretisation/cell_search.h"
+#include "kernel/discretisation/stable_step.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+#include <utility>
+
+using namespace LAMMPS_NS;
+
+void MPSReferenceUpdate::init(const Config &config, FixMPSReference *fixref, MPSFamilies *fam,
+                              const MPSStepEstimator *est)
+{
+  cfg = config;
+  ref = fixref;
+  families = fam;
+  estimator = est;
+}
+
+bool MPSReferenceUpdate::due(double distortion2) const
+{
+  return cfg.threshold > 0.0 &&
+         (families->outgrown() || distortion2 > cfg.threshold * cfg.threshold);
+}
+
+// Move the reference configuration to the current one (updated Lagrangian): fref takes the
+// material deformation gradient just computed, and the families are rebuilt from the particles
+// of the same body now within re in the initial metric, with their reference positions,
+// weights and shape tensors. Detached particles stay detached: they take no part in the new
+// families. That step's stresses are unchanged by the move.
+void MPSReferenceUpdate::apply(const double *const *defgrad, MPSFormulation &formulation)
+{
+  warn_reach(defgrad);
+  for (int i = 0; i < atom->nlocal; i++)
+    if (!families->empty(i)) memcpy(ref->fref[i], defgrad[i], 9 * sizeof(double));
+  const double *unbonded = families->flag_unbonded();
+  comm->forward_comm(ref);
+  families->prepare_metric();
+  std::vector<int> offsets;
+  std::vector<tagint> ids;
+  material_families(unbonded, offsets, ids);
+  ref->build(offsets, ids);
+  families->refresh(formulation);
+  grow_reach_with_stretch();
+  updates++;
+  log_update();
+}
+
+// The families of an update: j joins i when either end, pulled back to the initial
+// configuration by its own fref, finds the other within re (the smaller of the two distances:
+// each end's view of the pair, so that a particle stretched along a direction keeps its
+// partners along it). In the current configuration a family is an ellipsoid as long as the
+// stretch times re, so each particle searches as far as its own largest stretch needs, but no
+// further than the reach, within which every partner is an owned atom or a ghost on every
+// domain decomposition. Owned and ghost atoms both search: a ghost stretched towards an owned
+// atom finds it.
+void MPSReferenceUpdate::material_families(const double *unbonded, std::vector<int> &offsets,
+                                           std::vector<tagint> &ids)
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const int *type = atom->type;
+  const tagint *tag = atom->tag;
+  const double reach_now = families->reach();
+  std::vector<double> rho(nall, 0.0);
+  for (int a = 0; a < nall; a++) {
+    if (unbonded[a] > 0.5 || !families->metric_invertible(a)) continue;
+    rho[a] = MIN(reach_now, (1.0 + 1e-9) * mps::largest_stretch(ref->fref[a]) * cfg.re_max);
+  }
+  std::vector<std::pair<int, tagint>> bonds;
+  mps::search_within(nall, atom->x, rho.data(), cfg.re_max, [&](int a, int b, const double *dx) {
+    if ((a >= nlocal && b >= nlocal) || tag[a] == tag[b] || unbonded[b] > 0.5) return;
+    if (!cfg.bodies->same(a, b)) return;
+    if (families->pulled_back(a, dx) >= cfg.re_pair[type[a]][type[b]]) return;
+    if (a < nlocal) bonds.emplace_back(a, tag[b]);
+    if (b < nlocal) bonds.emplace_back(b, tag[a]);
+  });
+  offsets.assign(nlocal + 1, 0);
+  for (const auto &bond : bonds) offsets[bond.first + 1]++;
+  for (int i = 0; i < nlocal; i++) offsets[i + 1] += offsets[i];
+  ids.resize(bonds.size());
+  std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+  for (const auto &bond : bonds) ids[fill[bond.first]++] = bond.second;
+}
+
+// After an update: a family reaches as far as the largest stretch since the start times re,
+// and before the next update the stretch can grow by about the update threshold. When that
+// comes near the reach, the reach (and the ghost cutoff) grows at the next step, with room to
+// spare, up to four times break * re, beyond which bonds break at the reach as in a total-
+// Lagrangian run (collective).
+void MPSReferenceUpdate::grow_reach_with_stretch()
+{
+  double stretch = 0.0, all = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!families->empty(i)) stretch = MAX(stretch, mps::largest_stretch(ref->fref[i]));
+  }
+  MPI_Allreduce(&stretch, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+  const double now = families->reach(), ceiling = 4.0 * cfg.break_factor * cfg.re_max;
+  const double needed = all * cfg.re_max * (1.0 + cfg.threshold);
+  if (needed <= now || now >= ceiling) return;
+  const double grown = MIN(ceiling, 1.25 * needed);
+  ref->grow_reach(grown);
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "pair mps/elastoplastic: the largest stretch since the start is {:.4g}: the "
+                   "families' reach grows from {:.4g} to {:.4g} re at the next step (ghost cutoff "
+                   "{:.6g})\n",
+                   all, now / cfg.re_max, grown / cfg.re_max, grown + neighbor->skin);
+}
+
+// Compressed particles now sit closer than l0 in the reference: the log names the nearest
+// partners and the step they allow, d_min / (c + v) (the run's step check warns when dt
+// exceeds the estimate, which follows the compression through fref)
+void MPSReferenceUpdate::log_update()
+{
+  const int *type = atom->type;
+  double local[2] = {INFINITY, INFINITY}, all[2]; // nearest partner / l0, estimate
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double d = families->nearest_partner(i);
+    if (d == INFINITY) continue;
+    local[0] = MIN(local[0], d / cfg.type_spacing[type[i]]);
+    local[1] =
+        MIN(local[1], estimator->step_scale() * d / estimator->signal_speed(atom->v[i], type[i]));
+  }
+  MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_MIN, world);
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "pair mps/elastoplastic: reference update {} at step {}: nearest partners "
+                   "{:.4g} l0 apart, stable dt estimate {:.6g}\n",
+                   updates, update->ntimestep, all[0], all[1]);
+}
+
+// At a reference update (defgrad: the material deformation gradients the reference takes), a
+// family is rebuilt from the particles within the families' reach now (the ghosts reach no
+// further; it grows with the stretch up to four times break * re): along a direction the
+// material has stretched by more than reach / l0, even the particle's nearest neighbours of
+// the initial lattice lie beyond it, and the new family loses that direction, which can invert
+// it (examples/taylor/in.strip, doc/validation.md 6.3). Say so once per run, naming the
+// particle that is furthest past it (the lowest atom ID among equals; collective).
+void MPSReferenceUpdate::warn_reach(const double *const *defgrad)
+{
+  if (warned) return;
+  double excess = 0.0, stretch = 0.0, reach = 0.0;
+  tagint who = 0;
+  const int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (families->empty(i)) continue;
+    const double lambda = mps::largest_stretch(defgrad[i]);
+    const double r = families->reach() / cfg.type_spacing[type[i]];
+    if (lambda / r > excess || (lambda / r == excess && who > 0 && atom->tag[i] < who)) {
+      excess = lambda / r;
+      who = atom->tag[i];
+      stretch = lambda;
+      reach = r;
+    }
+  }
+  double most = 0.0;
+  MPI_Allreduce(&excess, &most, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (most <= 1.0) return;
+  warned = true;
+  const auto lowest = mps_lowest_tag(lmp, excess == most ? who : 0);
+  double values[2] = {stretch, reach};
+  MPI_Bcast(values, 2, MPI_DOUBLE, lowest.rank, world);
+  if (comm->me == 0)
+    error->warning(FLERR,
+                   "Step {}: atom {} is stretched {:.3g} times along one direction since the "
+                   "start, beyond the reach of its updated family, {:.3g} l0 (it grows up to four "
+                   "times break * re): along it the family has lost even its nearest initial "
+                   "neighbours, which can invert particles (raise break; doc/validation.md 6.3)",
+                   update->ntimestep, lowest.tag, values[0], values[1]);
+}
