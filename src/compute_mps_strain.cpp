@@ -7,6 +7,8 @@
 #include "fix_mps_plastic.h"
 #include "pair_mps_elastoplastic.h"
 
+#include "kernel/material/kinematics.h"
+
 #include "atom.h"
 #include "domain.h"
 #include "error.h"
@@ -22,7 +24,8 @@ using namespace LAMMPS_NS;
 
 // Columns follow the keywords: strain (2D exx eyy exy, 3D exx eyy ezz exy exz eyz), volumetric,
 // vonmises, plastic (eps_p T), stress (2D sxx syy sxy szz, 3D sxx syy szz sxy sxz syz), partners
-// (family size; 0: a detached particle), contact (touching and bonded pairs with other bodies).
+// (family size; 0: a detached particle), contact (touching and bonded pairs with other bodies),
+// hoop (axisymmetric: the hoop strain E_tt and stress sigma_tt).
 // Without any of the three strain keywords the columns start with strain volumetric vonmises.
 ComputeMPSStrain::ComputeMPSStrain(LAMMPS *lmp, int narg, char **arg)
     : Compute(lmp, narg, arg), pair(nullptr), plastic(nullptr), nmax(0), values(nullptr)
@@ -44,6 +47,8 @@ ComputeMPSStrain::ComputeMPSStrain(LAMMPS *lmp, int narg, char **arg)
       g = Group::partners;
     else if (strcmp(arg[iarg], "contact") == 0)
       g = Group::contact;
+    else if (strcmp(arg[iarg], "hoop") == 0)
+      g = Group::hoop;
     else
       error->all(FLERR, "Unknown compute mps/strain keyword '{}'", arg[iarg]);
     for (Group h : groups)
@@ -70,6 +75,7 @@ int ComputeMPSStrain::width(Group g, int dim)
     return dim == 2 ? 3 : 6;
   case Group::plastic:
   case Group::contact:
+  case Group::hoop:
     return 2;
   case Group::stress:
     return dim == 2 ? 4 : 6;
@@ -83,6 +89,10 @@ void ComputeMPSStrain::init()
   pair = dynamic_cast<PairMPSElastoplastic *>(force->pair_match("mps/elastoplastic", 1));
   if (!pair) error->all(FLERR, "compute mps/strain requires pair_style mps/elastoplastic");
   plastic = nullptr;
+  for (Group g : groups)
+    if (g == Group::hoop && !mps::is_axisymmetric(pair->kinematics()))
+      error->all(FLERR, "compute mps/strain keyword 'hoop' needs pair_style mps/elastoplastic "
+                        "tensor axisymmetric");
   for (Group g : groups)
     if (g == Group::plastic) {
       const auto fixes = modify->get_fix_by_style("^mps/plastic$");
@@ -163,6 +173,13 @@ void ComputeMPSStrain::compute_peratom()
         pair->contact_pairs(i, touching, bonded);
         v[c++] = touching;
         v[c++] = bonded;
+        break;
+      }
+      case Group::hoop: {
+        double s[9];
+        pair->cauchy_stress(i, s);
+        v[c++] = E[2][2];
+        v[c++] = s[8];
         break;
       }
       }

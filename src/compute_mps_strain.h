@@ -19,8 +19,8 @@ namespace LAMMPS_NS {
 
 // Per-atom Green-Lagrange strain E = (F^T F - I)/2, its volumetric part tr(E) and von Mises
 // equivalent, the plastic state of fix mps/plastic and the Cauchy stress, in column groups
-// chosen by keyword (both formulations: the pair style provides F and the stress), and the size
-// of each particle's family (0: detached).
+// chosen by keyword (both formulations: the pair style provides F and the stress), the size
+// of each particle's family (0: detached), and in axisymmetry the hoop strain and stress.
 class ComputeMPSStrain : public Compute {
  public:
   ComputeMPSStrain(class LAMMPS *, int, char **);
@@ -30,7 +30,7 @@ class ComputeMPSStrain : public Compute {
   double memory_usage() override;
 
  private:
-  enum class Group { strain, volumetric, vonmises, plastic, stress, partners, contact };
+  enum class Group { strain, volumetric, vonmises, plastic, stress, partners, contact, hoop };
   std::vector<Group> groups;
   class PairMPSElastoplastic *pair;
   class FixMPSPlastic *plastic;

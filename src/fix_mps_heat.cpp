@@ -12,6 +12,7 @@
 #include "pair_mps_elastoplastic.h"
 
 #include "kernel/interaction/conduction.h"
+#include "kernel/material/kinematics.h"
 #include "kernel/material/plastic_state.h"
 
 #include "atom.h"
@@ -19,6 +20,7 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "math_const.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "neigh_request.h"
@@ -199,10 +201,12 @@ double FixMPSHeat::pair_conductance(int i, int j, double r2) const
   if (!contact) return 0.0;
   if (contact->bonded(plastic->trial, i, j)) return mps::conductance(k, w, V, n, lam, dim);
   if (contact_h <= 0.0 || r >= contact->law_of(ti, tj).distance) return 0.0;
+  // each side's contact area: l^(d-1), in axisymmetry the band 2 pi x l of the ring
+  const bool axis = mps::is_axisymmetric(pair->kinematics());
   auto share = [&](int a) {
-    return touch_weight[a] > 0.0
-               ? std::pow(pair->spacing_of_type(atom->type[a]), dim - 1) * w / touch_weight[a]
-               : 0.0;
+    const double area = std::pow(pair->spacing_of_type(atom->type[a]), dim - 1) *
+                        (axis ? 2.0 * MathConst::MY_PI * atom->x[a][0] : 1.0);
+    return touch_weight[a] > 0.0 ? area * w / touch_weight[a] : 0.0;
   };
   return contact_h * 0.5 * (share(i) + share(j));
 }

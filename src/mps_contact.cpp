@@ -286,6 +286,10 @@ tagint MPSContact::compute(const double *const *interface_state, const MPSTally 
       if (mps::bonded(lw, indicator)) counts.bonded += 0.5;
       double fij[D], e;
       mps::contact_force<D>(lw, dx, dv, r, indicator, fij, e);
+      // axisymmetry: the pair is two rings touching along a circle of radius rbar = (x_i +
+      // x_j) / 2; its force and energy are the planar ones (per unit length) times 2 pi rbar,
+      // plus the radial -dE/dx_i = -pi e of the circle's length
+      if (axis) mps::ring_contact<D>(x[i][0], x[j][0], fij, e);
       for (int a = 0; a < D; a++) fi[a] += fij[a];
       if constexpr (EFLAG) t.particle_energy(i, 0.5 * e);
       if constexpr (VFLAG) t.pair_virial<D>(i, dx, fij);

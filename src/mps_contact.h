@@ -92,6 +92,7 @@ class MPSContact : protected Pointers {
 
   bool needs_velocity = false; // damping or friction: ghost velocities
   bool adhesion = false;       // some pair bonds
+  bool axis = false;           // axisymmetric bodies: forces per ring
 
  private:
   int ntypes = 0;

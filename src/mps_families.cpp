@@ -73,12 +73,14 @@ bool MPSFamilies::periodic() const
   return domain->xperiodic || domain->yperiodic || domain->zperiodic;
 }
 
-template <bool PERIODIC> mps::Positions<PERIODIC> MPSFamilies::positions() const
+template <bool PERIODIC, bool AXIS> mps::Positions<PERIODIC, AXIS> MPSFamilies::positions() const
 {
   return {atom->x, ref->x0, domain->periodicity, ref->prd0};
 }
 template mps::Positions<true> MPSFamilies::positions<true>() const;
 template mps::Positions<false> MPSFamilies::positions<false>() const;
+template mps::Positions<true, true> MPSFamilies::positions<true, true>() const;
+template mps::Positions<false, true> MPSFamilies::positions<false, true>() const;
 
 void MPSFamilies::build(bool newborn)
 {
@@ -101,11 +103,15 @@ void MPSFamilies::build(bool newborn)
   std::vector<tagint> ids;
   for (int ii = 0; ii < list_family->inum; ii++) {
     const int i = list_family->ilist[ii];
-    if (born_flags[i])
+    if (born_flags[i]) {
       for (int jj = 0; jj < list_family->numneigh[i]; jj++) {
         const int j = list_family->firstneigh[i][jj] & NEIGHMASK;
-        if (joins(i, j) && (!newborn || detach[j] > 0.5)) ids.push_back(tag[j]);
+        if (newborn && detach[j] < 0.5) continue;
+        if (joins(i, j, false)) ids.push_back(tag[j]);
+        if (cfg.axis && joins(i, j, true)) ids.push_back(-tag[j]);
       }
+      if (cfg.axis && joins(i, i, true)) ids.push_back(-tag[i]); // its own mirror image
+    }
     offsets[i + 1] = static_cast<int>(ids.size());
   }
   ref->build(offsets, ids, newborn);
@@ -128,12 +134,22 @@ void MPSFamilies::build(bool newborn)
   bad = 0;
   for (int i = 0; i < nlocal; i++)
     for (int k = 0; born_flags[i] && k < ref->npartner[i]; k++) {
-      const int j = domain->closest_image(i, atom->map(ref->partner[i][k]));
-      const double r = std::sqrt(MathExtra::distsq3(x[i], x[j]));
+      const tagint id = ref->partner[i][k];
+      const int j = domain->closest_image(i, atom->map(id < 0 ? -id : id));
+      double xj[3] = {x[j][0], x[j][1], x[j][2]};
+      if (id < 0) xj[0] = -xj[0];
+      const double r = std::sqrt(MathExtra::distsq3(x[i], xj));
       const double l0 = MIN(cfg.type_spacing[type[i]], cfg.type_spacing[type[j]]);
       if (r >= 0.5 * l0 || (bad > 0 && atom->tag[i] >= bad)) continue;
       bad = atom->tag[i];
       const tagint body = cfg.bodies->of(i);
+      if (id < 0) {
+        message = fmt::format("Atom {} at x = {:.6g} lies {:.6g} from the mirror image of atom {} "
+                              "across the axis, less than half the particle spacing l0 = {:.6g}: "
+                              "start the lattice half a spacing from the axis (x = l0/2)",
+                              bad, x[i][0], r, atom->tag[j], l0);
+        continue;
+      }
       message = r == 0.0
                     ? fmt::format("Atoms {} and {} of body {} coincide (both at {:.6g} "
                                   "{:.6g} {:.6g}): remove one of them",
@@ -223,10 +239,13 @@ void MPSFamilies::refresh(MPSFormulation &formulation)
     memory->destroy(length);
     if (cfg.bond_lengths) memory->create(length, capacity, "pair:cache_r0");
   }
-  for (int i = 0; i < nall; i++) {
+  // per-atom masses reach the ghosts only with some atom styles (not fix property/atom rmass
+  // without 'ghost yes'): the owners' volumes are sent
+  for (int i = 0; i < (atom->rmass ? nlocal : nall); i++) {
     const double m = atom->rmass ? atom->rmass[i] : atom->mass[type[i]];
     volumes[i] = m / (*cfg.materials)[cfg.type_material[type[i]]].density;
   }
+  if (atom->rmass) courier->forward({"particle volumes", nullptr, volumes, 0, 1});
 
   // which particles had bonds before this refresh: those left with none are newly detached
   // (flagged below, or every bond stretched beyond break or lost to detached partners)
@@ -240,7 +259,7 @@ void MPSFamilies::refresh(MPSFormulation &formulation)
       const bool free_i = detach[i] > 0.5;
       // backwards: drop_partner moves the last partner, already examined, into slot k
       for (int k = ref->npartner[i] - 1; k >= 0; k--)
-        if (free_i || detach[partner[offset[i] + k]] > 0.5) {
+        if (free_i || detach[mps::partner_of(partner[offset[i] + k])] > 0.5) {
           ref->drop_partner(i, k);
           dropped++;
         }
@@ -285,7 +304,7 @@ void MPSFamilies::mark_frozen()
     if (!(mask[i] & bit)) continue;
     frozen_flags[i] = 2;
     for (int c = offset[i]; c < offset[i + 1]; c++)
-      if (!(mask[partner[c]] & bit)) frozen_flags[i] = 1;
+      if (!(mask[mps::partner_of(partner[c])] & bit)) frozen_flags[i] = 1;
   }
 }
 
@@ -305,13 +324,15 @@ void MPSFamilies::map()
   for (int i = 0; i < nlocal; i++) {
     offset[i] = m;
     for (int k = 0; k < npartner[i]; k++) {
-      int j = atom->map(ids[i][k]);
+      const bool mirror = ids[i][k] < 0; // the mirror image across the axis
+      int j = atom->map(mirror ? -ids[i][k] : ids[i][k]);
       bool keep = j >= 0;
       if (keep) {
         j = domain->closest_image(i, j);
         if (!cfg.bodies->same(i, j) && (crossing == 0 || atom->tag[i] < crossing))
           crossing = atom->tag[i], crossing_partner = atom->tag[j];
-        const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+        const double dx = (mirror ? -x[j][0] : x[j][0]) - x[i][0], dy = x[j][1] - x[i][1],
+                     dz = x[j][2] - x[i][2];
         const double rb =
             cfg.updating ? reach_now : cfg.break_factor * cfg.re_pair[type[i]][type[j]];
         keep = dx * dx + dy * dy + dz * dz <= rb * rb;
@@ -323,7 +344,7 @@ void MPSFamilies::map()
         ref->drop_partner(i, k--);
         continue;
       }
-      partner[m++] = j;
+      partner[m++] = mirror ? ~j : j;
     }
   }
   offset[nlocal] = m;
@@ -354,13 +375,13 @@ int MPSFamilies::geometry(MPSFormulation &formulation)
   with_positions([&](auto pos) {
     for (int i = 0; i < nlocal; i++)
       for (int c = offset[i]; c < offset[i + 1]; c++) {
-        const int j = partner[c];
+        const int j = pos.index(partner[c]);
         double X[3] = {0.0, 0.0, 0.0};
-        pos.template reference<3>(i, j, X);
+        pos.template reference<3>(i, partner[c], X);
         const double r0 = std::sqrt(X[0] * X[0] + X[1] * X[1] + X[2] * X[2]);
         // stored in single precision (half the bytes of the largest per-partner array): every
         // sum uses the stored value, so the operators stay exact and the forces an exact gradient
-        const double d0 = ref->fref ? initial_distance(i, j, X) : r0;
+        const double d0 = ref->fref ? initial_distance(i, partner[c], X) : r0;
         const double re = cfg.re_pair[type[i]][type[j]];
         weight[c] = static_cast<float>(mps::weight(cfg.weight, d0, re));
         // a partner found within re can only lie beyond it if the IDs it is known by now
@@ -486,18 +507,26 @@ double MPSFamilies::pulled_back(int k, const double *dx) const
 // stretched directions and crowding along compressed ones. (The average of the two, used
 // before, drops a particle's real neighbours where the two ends' deformations differ: at the
 // impact face of a plane-strain strip, doc/validation.md 6.3.)
-double MPSFamilies::initial_distance(int i, int j, const double *dx) const
+// For the mirror image of j across the axis (code ~j), j's own view is that of the mirrored
+// pair (j and the image of i): the vector M dx, M = diag(-1, 1, 1).
+double MPSFamilies::initial_distance(int i, int code, const double *dx) const
 {
-  return MIN(pulled_back(i, dx), pulled_back(j, dx));
+  if (code < 0) {
+    const double mdx[3] = {-dx[0], dx[1], dx[2]};
+    return MIN(pulled_back(i, dx), pulled_back(~code, mdx));
+  }
+  return MIN(pulled_back(i, dx), pulled_back(code, dx));
 }
 
-// Whether j joins the family of i when the families are built: same body and closer than re.
-bool MPSFamilies::joins(int i, int j) const
+// Whether j (mirror: its image across the axis) joins the family of i when the families are
+// built: same body and closer than re.
+bool MPSFamilies::joins(int i, int j, bool mirror) const
 {
   const int *type = atom->type;
   if (!cfg.bodies->same(i, j)) return false;
   double **x = atom->x;
-  const double dx[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+  const double dx[3] = {(mirror ? -x[j][0] : x[j][0]) - x[i][0], x[j][1] - x[i][1],
+                        x[j][2] - x[i][2]};
   const double re = cfg.re_pair[type[i]][type[j]];
   return dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2] < re * re;
 }

@@ -44,6 +44,9 @@ class MPSFamilies : protected Pointers {
     bool bond_lengths;  // keep |X_ij| per bond (pairwise formulation)
     double re_max;      // the largest family radius within a body
     bool updating;      // the reference moves (pair_style keyword update)
+    // axisymmetric: particles within re of their mirror images across the axis x = 0 take them
+    // as partners (IDs -tag in FixMPSReference, codes ~j in the cache)
+    bool axis;
   };
 
   MPSFamilies(LAMMPS *lmp, MPSForwarder *courier);
@@ -91,14 +94,21 @@ class MPSFamilies : protected Pointers {
 
   mps::FamilyView<float> view() const { return {offset, partner, weight, length}; }
   bool periodic() const;
-  template <bool PERIODIC> mps::Positions<PERIODIC> positions() const;
-  // body(positions) with the periodicity of the box as a template argument
+  bool axis() const { return cfg.axis; }
+  template <bool PERIODIC, bool AXIS = false> mps::Positions<PERIODIC, AXIS> positions() const;
+  // body(positions) with the periodicity of the box and the mirror axis as template arguments
   template <class Body> void with_positions(Body &&body) const
   {
-    if (periodic())
+    if (cfg.axis) {
+      if (periodic())
+        body(positions<true, true>());
+      else
+        body(positions<false, true>());
+    } else if (periodic()) {
       body(positions<true>());
-    else
+    } else {
       body(positions<false>());
+    }
   }
   bool empty(int i) const { return offset[i] == offset[i + 1]; }
   int size(int i) const { return offset[i + 1] - offset[i]; }
@@ -138,8 +148,8 @@ class MPSFamilies : protected Pointers {
   void map();
   void check_ghost_molecules();
   int geometry(MPSFormulation &formulation);
-  double initial_distance(int i, int j, const double *dx) const;
-  bool joins(int i, int j) const;
+  double initial_distance(int i, int code, const double *dx) const;
+  bool joins(int i, int j, bool mirror) const;
   void warn_detached(bigint count, tagint first, const double *at);
   void mark_frozen();
   MPSChannel detach_channel() { return {"detach flags", nullptr, detach, 0, 1}; }

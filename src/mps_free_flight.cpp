@@ -21,9 +21,10 @@ enum : unsigned char { UNBORN = 0, ASLEEP = 1, AWAKE = 2 };
 }
 
 void MPSFreeFlight::init(bool enabled, const MPSBodies *b, FixMPSReference *fixref,
-                         const double *type_spacing)
+                         const double *type_spacing, bool axisymmetric)
 {
   on = enabled;
+  axis = axisymmetric;
   bodies = b;
   ref = fixref;
   spacing = type_spacing;
@@ -65,7 +66,9 @@ void MPSFreeFlight::born(const std::vector<char> &born)
     // may be under way)
     if (all[6 * n + k] != 0.0 || ref->flight_state[k] != UNBORN) continue;
     const double *lo = &all[6 * k], *minus_hi = &all[6 * k + 3];
-    const bool rigid = lo[0] == -minus_hi[0] && lo[1] == -minus_hi[1] && lo[2] == -minus_hi[2];
+    // in axisymmetry a rigid motion is a translation along the axis: no radial velocity
+    const bool rigid = lo[0] == -minus_hi[0] && lo[1] == -minus_hi[1] && lo[2] == -minus_hi[2] &&
+                       !(axis && (lo[0] != 0.0 || minus_hi[0] != 0.0));
     ref->flight_state[k] = rigid ? ASLEEP : AWAKE;
     for (int a = 0; a < 3; a++) ref->flight_velocity[3 * k + a] = lo[a];
   }
@@ -142,6 +145,10 @@ int MPSFreeFlight::moved_between_runs(std::vector<unsigned char> &wake) const
     if (state[k] != ASLEEP || !std::isfinite(all[7 * k + 6])) continue;
     for (int a = 0; a < 3; a++)
       if (-all[7 * k + 3 + a] - all[7 * k + a] > all[7 * k + 6]) wake[k] = 1;
+    // in axisymmetry a radial displacement is no rigid motion
+    if (axis &&
+        (std::fabs(all[7 * k]) > all[7 * k + 6] || std::fabs(all[7 * k + 3]) > all[7 * k + 6]))
+      wake[k] = 1;
     // every rank flags it alike: the caller reduces the flags once more
     if (wake[k]) mine = 1;
   }

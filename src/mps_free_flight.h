@@ -15,7 +15,8 @@ class FixMPSReference;
 class MPSBodies;
 
 // Bodies in free flight, a part of pair_style mps/elastoplastic (keyword free_flight skip): a
-// body whose families were just built carries no stress, and while it moves rigidly and no
+// body whose families were just built carries no stress, and while it moves rigidly (in
+// axisymmetry: along the axis) and no
 // other body comes within contact reach it stays so, so its internal forces (zero to round-off)
 // are not computed. A body is asleep from its birth (the first setup, or its insertion) if all
 // its particles have one velocity; it wakes, for good, at the first step at which one of them
@@ -27,8 +28,8 @@ class MPSBodies;
 class MPSFreeFlight : protected Pointers {
  public:
   explicit MPSFreeFlight(LAMMPS *lmp) : Pointers(lmp) {}
-  void init(bool enabled, const MPSBodies *bodies, FixMPSReference *ref,
-            const double *type_spacing);
+  void init(bool enabled, const MPSBodies *bodies, FixMPSReference *ref, const double *type_spacing,
+            bool axisymmetric);
   // the bodies of the owned atoms flagged in born (their families were just built) fall asleep
   // if they move rigidly (collective)
   void born(const std::vector<char> &born);
@@ -42,6 +43,7 @@ class MPSFreeFlight : protected Pointers {
 
  private:
   bool on = false, any_idle = false;
+  bool axis = false; // axisymmetric: only a translation along the axis is rigid
   const MPSBodies *bodies = nullptr;
   FixMPSReference *ref = nullptr;
   const double *spacing = nullptr; // l0 per type

@@ -20,6 +20,7 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <utility>
@@ -71,7 +72,8 @@ void MPSReferenceUpdate::apply(const double *const *defgrad, MPSFormulation &for
 // stretch times re, so each particle searches as far as its own largest stretch needs, but no
 // further than the reach, within which every partner is an owned atom or a ghost on every
 // domain decomposition. Owned and ghost atoms both search: a ghost stretched towards an owned
-// atom finds it.
+// atom finds it. In axisymmetry the mirror images across the axis search and are found too, as
+// the partners of the first build are (MPSFamilies::build).
 void MPSReferenceUpdate::material_families(const double *unbonded, std::vector<int> &offsets,
                                            std::vector<tagint> &ids)
 {
@@ -79,19 +81,44 @@ void MPSReferenceUpdate::material_families(const double *unbonded, std::vector<i
   const int *type = atom->type;
   const tagint *tag = atom->tag;
   const double reach_now = families->reach();
-  std::vector<double> rho(nall, 0.0);
-  for (int a = 0; a < nall; a++) {
+  // the points searched: the owned and ghost atoms, and in axisymmetry the mirror images across
+  // the axis of those within the reach of it (point nall + k is the image of source[k])
+  std::vector<const double *> point(atom->x, atom->x + nall);
+  std::vector<int> source;
+  std::vector<std::array<double, 3>> image;
+  if (cfg.axis)
+    for (int a = 0; a < nall; a++)
+      if (atom->x[a][0] < reach_now) {
+        source.push_back(a);
+        image.push_back({-atom->x[a][0], atom->x[a][1], atom->x[a][2]});
+      }
+  for (const auto &p : image) point.push_back(p.data());
+  const int npoint = static_cast<int>(point.size());
+  auto real = [&](int p) { return p < nall ? p : source[p - nall]; };
+  std::vector<double> rho(npoint, 0.0);
+  for (int p = 0; p < npoint; p++) {
+    const int a = real(p);
     if (unbonded[a] > 0.5 || !families->metric_invertible(a)) continue;
-    rho[a] = MIN(reach_now, (1.0 + 1e-9) * mps::largest_stretch(ref->fref[a]) * cfg.re_max);
+    rho[p] = MIN(reach_now, (1.0 + 1e-9) * mps::largest_stretch(ref->fref[a]) * cfg.re_max);
   }
   std::vector<std::pair<int, tagint>> bonds;
-  mps::search_within(nall, atom->x, rho.data(), cfg.re_max, [&](int a, int b, const double *dx) {
-    if ((a >= nlocal && b >= nlocal) || tag[a] == tag[b] || unbonded[b] > 0.5) return;
-    if (!cfg.bodies->same(a, b)) return;
-    if (families->pulled_back(a, dx) >= cfg.re_pair[type[a]][type[b]]) return;
-    if (a < nlocal) bonds.emplace_back(a, tag[b]);
-    if (b < nlocal) bonds.emplace_back(b, tag[a]);
-  });
+  mps::search_within(npoint, point.data(), rho.data(), cfg.re_max,
+                     [&](int p, int q, const double *dx) {
+                       if (p >= nall && q >= nall) return; // the image of a pair of atoms
+                       const int a = real(p), b = real(q);
+                       const bool mirror = (p >= nall) != (q >= nall);
+                       if ((a >= nlocal && b >= nlocal) || unbonded[b] > 0.5) return;
+                       if (!mirror && tag[a] == tag[b]) return;
+                       if (!cfg.bodies->same(a, b)) return;
+                       // the searching end's view: an image searching is its atom seeing the
+                       // image of the other, along the mirrored vector
+                       const double mdx[3] = {-dx[0], dx[1], dx[2]};
+                       const double d = families->pulled_back(a, p >= nall ? mdx : dx);
+                       if (d >= cfg.re_pair[type[a]][type[b]]) return;
+                       const tagint sign = mirror ? -1 : 1;
+                       if (a < nlocal) bonds.emplace_back(a, sign * tag[b]);
+                       if (b < nlocal) bonds.emplace_back(b, sign * tag[a]);
+                     });
   offsets.assign(nlocal + 1, 0);
   for (const auto &bond : bonds) offsets[bond.first + 1]++;
   for (int i = 0; i < nlocal; i++) offsets[i + 1] += offsets[i];

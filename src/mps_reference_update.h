@@ -34,6 +34,7 @@ class MPSReferenceUpdate : protected Pointers {
     double **re_pair;
     const MPSBodies *bodies;
     const double *type_spacing;
+    bool axis; // axisymmetric: the families take mirror images across the axis
   };
 
   explicit MPSReferenceUpdate(LAMMPS *lmp) : Pointers(lmp) {}

@@ -96,6 +96,9 @@ MPSSettings MPSSettings::parse(LAMMPS *lmp, int narg, char **arg)
   if (s.update > 0.0 && !s.tensor())
     error->all(FLERR, "pair_style mps/elastoplastic update needs the tensor formulation (the "
                       "pairwise bonds measure strain from their reference length)");
+  if (mps::is_axisymmetric(s.kin) && !s.tensor())
+    error->all(FLERR, "pair_style mps/elastoplastic pairwise does not support axisymmetric (its "
+                      "bonds have no hoop strain): use tensor axisymmetric");
   if (s.erode > 0.0 && !s.tensor())
     error->all(FLERR, "pair_style mps/elastoplastic erode needs the tensor formulation");
   if (s.update > 0.0 && !mps::supports_updated_reference(s.kin))

@@ -118,7 +118,8 @@ static double unit_hash(tagint tag, int component)
 
 // The exact linear time-step limit of the particles as they are at the first setup: velocity
 // Verlet is stable for dt < 2 / omega_max, omega_max^2 the largest eigenvalue of M^-1 K. Power
-// iteration on the internal forces at x + eps u (K u = -f / eps; the Rayleigh quotient rises to
+// iteration on the internal forces at x + eps u (K u = -(f(x + eps u) - f(x)) / eps, so that a
+// body measured in a deformed state is measured right; the Rayleigh quotient rises to
 // omega_max^2 from below). Free surfaces, corners, jitter and mixed materials put it below the
 // lattice value l0 / c (doc/stability.md); step_factor = min(1, its ratio to min l0 / c) scales
 // every estimate. Contact is left out (bodies are apart or just touching at setup); held
@@ -157,15 +158,26 @@ void MPSStepEstimator::measure(const std::function<void()> &evaluate,
   int iterations = 0;
   in_measurement = true;
   limit_due = false;
+  // the forces at the particles as they are (none in an undeformed body, but not so in a body
+  // measured again after a change of settings): K u is the change from them
+  std::vector<double> f0(3 * nlocal, 0.0);
+  auto forces_at = [&](double scale) {
+    for (int i = 0; i < nlocal; i++)
+      for (int a = 0; a < 3; a++) {
+        x[i][a] = x0[3 * i + a] + scale * u[3 * i + a];
+        f[i][a] = 0.0;
+      }
+    comm->forward_comm();
+    evaluate();
+    for (int i = 0; i < nlocal; i++)
+      for (int a = 0; a < 3; a++) f[i][a] -= f0[3 * i + a];
+  };
+  forces_at(0.0);
+  for (int i = 0; i < nlocal; i++)
+    for (int a = 0; a < 3; a++) f0[3 * i + a] = f[i][a];
   if (normalise()) {
     for (; iterations < LINEAR_LIMIT_ITERATIONS; iterations++) {
-      for (int i = 0; i < nlocal; i++)
-        for (int a = 0; a < 3; a++) {
-          x[i][a] = x0[3 * i + a] + eps * u[3 * i + a];
-          f[i][a] = 0.0;
-        }
-      comm->forward_comm();
-      evaluate();
+      forces_at(eps);
       // u.K u and u.M u, summed exactly: the factor below is then the same on any decomposition
       mps::ExactSum uKu, uMu;
       for (int i = 0; i < nlocal; i++)
@@ -199,6 +211,6 @@ void MPSStepEstimator::measure(const std::function<void()> &evaluate,
                    "pair mps/elastoplastic: linear limit of the particles as set up 2/omega_max "
                    "{:.6g} ({:.4g} min l0/c, {} force evaluations): the estimates are scaled "
                    "by {:.4g}, stable dt estimate {:.6g} with the fastest particle\n",
-                   dt_linear, dt_linear / l0c, iterations, step_factor,
+                   dt_linear, dt_linear / l0c, iterations + 1, step_factor,
                    step_factor * setup_estimate);
 }

@@ -28,7 +28,8 @@ using namespace LAMMPS_NS;
 using mps::Mat;
 
 MPSTensor::MPSTensor(LAMMPS *lmp, const MPSModel &m)
-    : MPSFormulation(lmp, m), ncoef(domain->dimension * domain->dimension + 1)
+    : MPSFormulation(lmp, m),
+      ncoef(domain->dimension * domain->dimension + 1 + (m.families->axis() ? 4 : 0))
 {
 }
 
@@ -39,6 +40,7 @@ MPSTensor::~MPSTensor()
   memory->destroy(defgrad);
   memory->destroy(kirchhoff);
   memory->destroy(coef);
+  memory->destroy(hoop);
 }
 
 void MPSTensor::grow(int n)
@@ -50,7 +52,9 @@ void MPSTensor::grow(int n)
   memory->destroy(defgrad);
   memory->destroy(kirchhoff);
   memory->destroy(coef);
+  memory->destroy(hoop);
   memory->create(shape_inv, nmax, 9, "pair:shape_inv");
+  if (model.families->axis()) memory->create(hoop, nmax, "pair:hoop");
   memory->create(hg_stiffness, nmax, "pair:hg_stiffness");
   if (model.keep_fields) {
     memory->create(defgrad, nmax, 9, "pair:defgrad");
@@ -113,6 +117,7 @@ MPSPassReport MPSTensor::particles(const MPSPass &pass)
 void MPSTensor::detached_state(int i)
 {
   for (int k = 0; k < ncoef; k++) coef[i][k] = 0.0;
+  if (hoop) hoop[i] = 0.0;
   if (defgrad)
     for (int k = 0; k < 9; k++) {
       defgrad[i][k] = (k % 4 == 0) ? 1.0 : 0.0;
@@ -177,7 +182,8 @@ MPSPassReport MPSTensor::particle_pass(const MPSPass &pass)
   MPSPassReport report;
   const auto &fam = *model.families;
   const auto view = fam.view();
-  const auto pos = fam.positions<PERIODIC>();
+  constexpr bool AXIS = Kin::axisymmetric;
+  const auto pos = fam.positions<PERIODIC, AXIS>();
   const MPSStepEstimator &estimator = *model.estimator;
   const int nlocal = atom->nlocal;
   const int *type = atom->type;
@@ -192,6 +198,7 @@ MPSPassReport MPSTensor::particle_pass(const MPSPass &pass)
   const bool reuse = pass.reuse && !EFLAG;
   const double erode = model.settings.erode;
   if (erode > 0.0) eroded.assign(nlocal, 0);
+  [[maybe_unused]] double **x = atom->x, **x0 = model.ref->x0;
   mps::StableStep<D> limit;
   for (int i = 0; i < nlocal; i++) {
     if (reuse && frozen[i] == 2) continue;
@@ -213,7 +220,7 @@ MPSPassReport MPSTensor::particle_pass(const MPSPass &pass)
 
     const auto &law = (*model.laws)[model.type_material[itype]];
     Mat<D> P, Fs = F; // Fs: the in-plane material deformation gradient, for the step limit
-    double W = 0.0;
+    double W = 0.0, hoop_stretch = 1.0;
     bool ok;
     if constexpr (Kin::law_dimension == 2) {
       // a 2D law (plane stress): elastic only
@@ -227,7 +234,8 @@ MPSPassReport MPSTensor::particle_pass(const MPSPass &pass)
           for (int b = 0; b < D; b++) P.a[a][b] = P3.a[a][b];
       }
     } else {
-      const Mat<3> F3 = mps::embed(F, 1.0);
+      // the stretch normal to the plane: none in plane strain, the hoop stretch r / R of a ring
+      const Mat<3> F3 = mps::embed(F, AXIS ? x[i][0] / x0[i][0] : 1.0);
       const Mat<3> Fm = material_gradient(i, F3, report.max_distortion2);
       if constexpr (D == 2)
         Fs = mps::in_plane(Fm);
@@ -235,7 +243,7 @@ MPSPassReport MPSTensor::particle_pass(const MPSPass &pass)
         Fs = Fm;
       // erosion: a particle crushed below the smallest stretch (or inverted) is detached by the
       // caller, which repeats the pass; it carries no stress meanwhile
-      if (erode > 0.0 && crushed(Fs, erode)) {
+      if (erode > 0.0 && (AXIS ? crushed(Fm, erode) : crushed(Fs, erode))) {
         eroded[i] = 1;
         report.eroded++;
         detached_state(i);
@@ -258,6 +266,11 @@ MPSPassReport MPSTensor::particle_pass(const MPSPass &pass)
         }
         for (int a = 0; a < D; a++)
           for (int b = 0; b < D; b++) P.a[a][b] = D == 2 ? P2.a[a][b] : P3.a[a][b];
+        // the ring's hoop stress pulls it towards the axis: -V0 tau_tt / r (doc/theory.md)
+        if constexpr (AXIS) {
+          hoop[i] = mps::hoop_force(volume[i], mp.tau.a[2][2], x[i][0]);
+          hoop_stretch = Fm.a[2][2];
+        }
       }
     }
     if (!ok) {
@@ -265,11 +278,19 @@ MPSPassReport MPSTensor::particle_pass(const MPSPass &pass)
       continue;
     }
 
-    if (pass.limit_due)
-      limit.offer(estimator.scale(itype), estimator.signal_speed(v[i], itype), Fs, tag[i]);
+    if (pass.limit_due) {
+      if constexpr (AXIS)
+        limit.offer_stretch(estimator.scale(itype), estimator.signal_speed(v[i], itype),
+                            mps::smallest_stretch(Fs, hoop_stretch), tag[i]);
+      else
+        limit.offer(estimator.scale(itype), estimator.signal_speed(v[i], itype), Fs, tag[i]);
+    }
 
     const auto c = mps::tensor_coefficients<D>(F, P, A, volume[i], hg_stiffness[i]);
     mps::store_tensor_coefficients<D>(c, coef[i]);
+    // the mirror images of this particle need its hourglass part apart (load_mirror_coefficients)
+    if constexpr (AXIS)
+      for (int k = 0; k < D * D; k++) coef[i][D * D + 1 + k] = hg_stiffness[i] * F.a[k / D][k % D];
     if (Kin::law_dimension == 2 && defgrad) {
       const Mat<3> F3 = mps::embed(F, 1.0);
       memcpy(defgrad[i], &F3.a[0][0], 9 * sizeof(double));
@@ -294,25 +315,33 @@ void MPSTensor::forces(const MPSPass &pass)
   const bool periodic = model.families->periodic();
   const int dim = domain->dimension;
   mps_dispatch(
-      [&](auto v, auto p) {
+      [&](auto v, auto p, auto a) {
         constexpr bool V = decltype(v)::value, P = decltype(p)::value;
+        constexpr bool A = decltype(a)::value;
         if (dim == 2)
-          force_pass<2, V, P>(pass);
-        else
-          force_pass<3, V, P>(pass);
+          force_pass<2, V, P, A>(pass);
+        else if constexpr (!A)
+          force_pass<3, V, P, false>(pass);
       },
-      pass.vflag, periodic);
+      pass.vflag, periodic, model.families->axis());
 }
 
-// Pass 2: forces on the owned particles (not on those of the fixed group, nor in free flight)
-template <int D, bool VFLAG, bool PERIODIC> void MPSTensor::force_pass(const MPSPass &pass)
+// Pass 2: forces on the owned particles (not on those of the fixed group, nor in free flight);
+// in axisymmetry also each ring's hoop force
+template <int D, bool VFLAG, bool PERIODIC, bool AXIS>
+void MPSTensor::force_pass(const MPSPass &pass)
 {
   const auto &fam = *model.families;
   const unsigned char *frozen = fam.frozen();
+  auto skipped = [&](int i) { return (pass.skip_fixed && frozen[i]) || pass.idle_particle(i); };
   mps::tensor_forces<D, VFLAG>(
-      atom->nlocal, fam.view(), fam.positions<PERIODIC>(), coef, atom->f,
-      [&](int i) { return (pass.skip_fixed && frozen[i]) || pass.idle_particle(i); },
+      atom->nlocal, fam.view(), fam.positions<PERIODIC, AXIS>(), coef, atom->f, skipped,
       [&](int i, const double *dx, const double *fij) { pass.tally.pair_virial<D>(i, dx, fij); });
+  if constexpr (AXIS) {
+    double **f = atom->f;
+    for (int i = 0; i < atom->nlocal; i++)
+      if (!skipped(i) && !fam.empty(i)) f[i][0] += hoop[i];
+  }
 }
 
 void MPSTensor::deformation_gradient(int i, double *F) const
@@ -333,6 +362,7 @@ void MPSTensor::cauchy_stress(int i, double *sigma) const
 
 double MPSTensor::memory_usage() const
 {
-  // per atom: the coefficients, A (9), the hourglass stiffness, kept F and tau (18)
-  return (double)nmax * (ncoef + 10 + (defgrad ? 18 : 0)) * sizeof(double);
+  // per atom: the coefficients, A (9), the hourglass stiffness, kept F and tau (18), the hoop
+  // force (axisymmetric)
+  return (double)nmax * (ncoef + 10 + (defgrad ? 18 : 0) + (hoop ? 1 : 0)) * sizeof(double);
 }

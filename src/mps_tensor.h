@@ -9,11 +9,12 @@
 
 namespace LAMMPS_NS {
 
-// The tensor (corrected MPS) formulation (src/kernel/tensor.h): per particle the deformation
-// gradient from the family, the stress of the material law (neo-Hookean, or J2 with the state
-// of fix mps/plastic), and the force coefficients B = V P A - k F and k, forwarded to the
-// ghosts; then the pair forces of the owned atoms. Owns the inverse shape tensors, hourglass
-// stiffnesses, the coefficients and (when something reads them) F and tau per particle.
+// The tensor (corrected MPS) formulation (src/kernel/discretisation/tensor.h): per particle the
+// deformation gradient from the family, the stress of the material law (neo-Hookean, or J2 with
+// the state of fix mps/plastic), and the force coefficients B = V P A - k F and k, forwarded to
+// the ghosts; then the pair forces of the owned atoms (in axisymmetry with the mirror images of
+// the partners near the axis, and each ring's hoop force). Owns the inverse shape tensors,
+// hourglass stiffnesses, the coefficients and (when something reads them) F and tau per particle.
 class MPSTensor : public MPSFormulation {
  public:
   MPSTensor(LAMMPS *lmp, const MPSModel &m);
@@ -31,19 +32,20 @@ class MPSTensor : public MPSFormulation {
   double memory_usage() const override;
 
  private:
-  int ncoef; // D * D + 1: B row-major, then k
+  int ncoef; // D * D + 1: B row-major, then k; axisymmetric: then k F (4)
   int nmax = 0;
   double **shape_inv = nullptr; // A_i, 3x3 row-major
   double *hg_stiffness = nullptr;
   double **defgrad = nullptr;   // material F (keep_fields only)
   double **kirchhoff = nullptr; // tau (keep_fields only)
   double **coef = nullptr;      // owned and ghost
+  double *hoop = nullptr;       // axisymmetric: the radial hoop force of each owned ring
   std::vector<char> eroded;     // owned: flagged by the last pass 1 (settings erode)
 
   // pass 1 for kinematics Kin (mps::KinematicsTable)
   template <class Kin, bool EFLAG, bool PERIODIC, bool PLASTIC>
   MPSPassReport particle_pass(const MPSPass &pass);
-  template <int D, bool VFLAG, bool PERIODIC> void force_pass(const MPSPass &pass);
+  template <int D, bool VFLAG, bool PERIODIC, bool AXIS> void force_pass(const MPSPass &pass);
   void detached_state(int i);
   template <int D> static bool crushed(const mps::Mat<D> &F, double s);
   // F fref of particle i (fref: the reference's own deformation; identity without updates), and

@@ -6,6 +6,7 @@
 
 #include "fix_mps_plastic.h"
 #include "fix_mps_reference.h"
+#include "mps_axis.h"
 #include "mps_collective.h"
 #include "mps_contact.h"
 #include "mps_families.h"
@@ -163,6 +164,8 @@ void PairMPSElastoplastic::init_style()
     error->all(FLERR, "Pair style mps/elastoplastic {} does not match dimension {}: use {}",
                mps::kinematics_name(set.kin), dim, mps::KinematicsTable::of_dimension(dim));
 
+  const bool axis = mps::is_axisymmetric(set.kin);
+  if (axis) mps_check_axisymmetric_deck(lmp);
   if (set.bodies == MPSSettings::Bodies::molecule && !atom->molecule_flag)
     error->all(FLERR, "pair_style mps/elastoplastic bodies molecule needs molecule IDs: an atom "
                       "style that has them, or 'fix property/atom mol ghost yes' before the atoms "
@@ -182,14 +185,23 @@ void PairMPSElastoplastic::init_style()
   materials->resolve(set.kin, dim, plastic);
   const auto &mat = materials->materials;
 
-  // particle spacing per type from the particle volume m / rho: the per-type mass, or the
-  // largest per-atom mass (a type without particles then has no spacing until it has some)
+  // particle spacing per type from the particle volume m / rho (in axisymmetry the area of the
+  // ring's section, V / (2 pi x)): the per-type mass, or the largest per-atom mass (a type
+  // without particles then has no spacing until it has some)
   std::vector<double> vmax(ntypes + 1, 0.0), all(ntypes + 1, 0.0);
   if (!atom->rmass)
     for (int t = 1; t <= ntypes; t++) vmax[t] = atom->mass[t] / mat[type_material[t]].density;
+  // (at the radius of the reference configuration once there is one: the internal fix holds it,
+  // restored from a restart file when it is created)
+  fixref = dynamic_cast<FixMPSReference *>(modify->get_fix_by_id(FIX_ID));
+  if (!fixref)
+    fixref =
+        dynamic_cast<FixMPSReference *>(modify->add_fix(fmt::format("{} all {}", FIX_ID, FIX_ID)));
+  double **radius = fixref->built ? fixref->x0 : atom->x;
   for (int i = 0; i < atom->nlocal && atom->rmass; i++) {
     const int t = atom->type[i];
-    vmax[t] = MAX(vmax[t], atom->rmass[i] / mat[type_material[t]].density);
+    vmax[t] = MAX(vmax[t], mps_planar_measure(axis, atom->rmass[i] / mat[type_material[t]].density,
+                                              radius[i][0]));
   }
   MPI_Allreduce(vmax.data(), all.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
   double remax = 0.0;
@@ -224,6 +236,7 @@ void PairMPSElastoplastic::init_style()
     atom->userbinsize = sort_binsize;
   }
 
+  contact_model->axis = axis;
   have_contact = contact_model->init(*body_map);
   if (contact_model->needs_velocity && !comm->ghost_velocity)
     error->all(FLERR, "pair mps/elastoplastic contact damping or friction needs ghost velocities: "
@@ -249,10 +262,6 @@ void PairMPSElastoplastic::init_style()
     nfixed = group->count(igroup);
   }
 
-  fixref = dynamic_cast<FixMPSReference *>(modify->get_fix_by_id(FIX_ID));
-  if (!fixref)
-    fixref =
-        dynamic_cast<FixMPSReference *>(modify->add_fix(fmt::format("{} all {}", FIX_ID, FIX_ID)));
   // on the configuration the families are built from (later runs may compress the body)
   if (!fixref->built) check_particle_volumes();
   fixref->at_end_of_run = [this]() { raise_coincident(); };
@@ -293,13 +302,15 @@ void PairMPSElastoplastic::init_style()
       estimator.adopt(-1.0);
   }
   step_key = key;
-  flight->init(set.skip_free_flight, body_map.get(), fixref, type_spacing);
+  flight->init(set.skip_free_flight, body_map.get(), fixref, type_spacing, axis);
 
   families->init({set.weight, set.break_factor, re_pair, body_map.get(), type_spacing,
-                  type_material, &mat, fixed_groupbit, !set.tensor(), remax, set.update > 0.0},
+                  type_material, &mat, fixed_groupbit, !set.tensor(), remax, set.update > 0.0,
+                  axis},
                  fixref, plastic);
-  reference->init({set.update, set.break_factor, remax, re_pair, body_map.get(), type_spacing},
-                  fixref, families.get(), &estimator);
+  reference->init(
+      {set.update, set.break_factor, remax, re_pair, body_map.get(), type_spacing, axis}, fixref,
+      families.get(), &estimator);
   kept_generation = -1;
   const MPSModel model{set,    &materials->laws, type_material, families.get(), &estimator,
                        fixref, plastic,          this,          keep_fields};
@@ -326,7 +337,8 @@ void PairMPSElastoplastic::check_particle_volumes()
   for (int i = 0; i < atom->nlocal; i++) {
     const int t = atom->type[i];
     const double m = atom->rmass ? atom->rmass[i] : atom->mass[t];
-    volume_sum[t] += m / mat[type_material[t]].density;
+    volume_sum[t] += mps_planar_measure(mps::is_axisymmetric(set.kin),
+                                        m / mat[type_material[t]].density, atom->x[i][0]);
     count[t]++;
     for (int a = 0; a < dim; a++) {
       lo[3 * t + a] = MIN(lo[3 * t + a], atom->x[i][a]);

@@ -8,8 +8,10 @@
 #
 # Usage: bench/cost/compare.sh --commit SHA [--new PLUGIN] [--reps R] [--time T] [--lmp PATH]
 #        bench/cost/compare.sh --old PLUGIN [--new PLUGIN] ...
-#   --commit SHA  build mpsplugin.so of that commit (git worktree, same LAMMPS as ./build)
-#   --old PLUGIN  or take an old build as it is
+#   --commit SHA  build mpsplugin.so of that commit (git worktree, same LAMMPS as ./build); its
+#                 runs read that commit's material files
+#   --old PLUGIN  or take an old build as it is (--old-potentials DIR: the material files it
+#                 reads, default potentials/ of this checkout)
 #   --new PLUGIN  default: build/mpsplugin.so
 #   --reps R      repeats of every run (default 5)
 #   --time T      simulated time of the 2D scene (default 40e-6 s)
@@ -18,10 +20,12 @@ set -euo pipefail
 HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 ROOT=$(cd "$HERE/../.." && pwd)
 OLD="" NEW=$ROOT/build/mpsplugin.so COMMIT="" REPS=5 TIME=40e-6 LMP_BIN=""
+OLD_POT=$ROOT/potentials NEW_POT=$ROOT/potentials
 while [ $# -gt 0 ]; do
   case $1 in
     --commit) COMMIT=$2; shift 2 ;;
     --old)    OLD=$2; shift 2 ;;
+    --old-potentials) OLD_POT=$2; shift 2 ;;
     --new)    NEW=$2; shift 2 ;;
     --reps)   REPS=$2; shift 2 ;;
     --time)   TIME=$2; shift 2 ;;
@@ -47,6 +51,7 @@ if [ -n "$COMMIT" ]; then
         -D LAMMPS_BINARY_DIR="$bin" >"$OUT/old-build.log" 2>&1
   cmake --build "$tree/build" --target mpsplugin -j "$(nproc)" >>"$OUT/old-build.log" 2>&1
   OLD=$tree/build/mpsplugin.so
+  OLD_POT=$tree/src/potentials
 fi
 [ -f "$OLD" ] || { echo "compare.sh: give --commit SHA or --old PLUGIN" >&2; exit 2; }
 [ -f "$NEW" ] || { echo "compare.sh: no new plugin $NEW" >&2; exit 2; }
@@ -55,22 +60,24 @@ export OMP_NUM_THREADS=1
 
 ROWS=(mps_tensor mps_tensor_jc mps_pairwise mps_tensor_yield mps_tensor_jc_yield coldspray2d)
 loop_time() { awk '/^Loop time of/ {t=$4} END {print t}' "$1"; }
-run() { # run ROW PLUGIN LOG
+run() { # run ROW PLUGIN LOG POTENTIALS
   if [ "$1" = coldspray2d ]; then
     # the scene of the recorded rows: total Lagrangian, fixed step (the deck's defaults before
     # 18 Dec 2026)
     (cd "$ROOT/examples/coldspray" && "$LMP_BIN" -in in.coldspray -var plugin "$2" \
-       -var time "$TIME" -var update 0 -var adapt 0 -log "$3" -screen none >/dev/null)
+       -var pot "$4" -var time "$TIME" -var update 0 -var adapt 0 -log "$3" -screen none \
+       >/dev/null)
   else
     (cd "$HERE" && "$LMP_BIN" -in "in.$1" -var N 30 -var steps 200 -var plugin "$2" \
-       -log "$3" -screen none >/dev/null)
+       -var pot "$4" -log "$3" -screen none >/dev/null)
   fi
 }
 for rep in $(seq 1 "$REPS"); do
   for row in "${ROWS[@]}"; do
     for which in old new; do
-      plugin=$OLD; [ $which = new ] && plugin=$NEW
-      run "$row" "$plugin" "$OUT/log.$row.$which.$rep"
+      plugin=$OLD pot=$OLD_POT
+      [ $which = new ] && plugin=$NEW pot=$NEW_POT
+      run "$row" "$plugin" "$OUT/log.$row.$which.$rep" "$pot"
       echo "[rep $rep] $row $which: $(loop_time "$OUT/log.$row.$which.$rep") s" >&2
     done
   done

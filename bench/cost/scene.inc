@@ -3,6 +3,7 @@
 # Decks are run with bench/cost as working directory (run.sh does that).
 #
 # Command-line -var settings win over the index defaults below.
+variable        pot index ../../potentials   # material files (compare.sh: the old commit's for its runs)
 
 variable        N      index 30     # particles per side (N^3 particles)
 variable        steps  index 200    # timed steps

@@ -84,8 +84,8 @@ TEST(HardeningTable, MakeBuildsTheNamedLaw)
 TEST(KinematicsTable, NamesDimensionsAndWhatEachSupports)
 {
   using mps::Kinematics;
-  EXPECT_EQ(mps::KinematicsTable::choices(), "plane_strain, plane_stress or 3d");
-  EXPECT_EQ(mps::KinematicsTable::of_dimension(2), "plane_strain or plane_stress");
+  EXPECT_EQ(mps::KinematicsTable::choices(), "plane_strain, plane_stress, 3d or axisymmetric");
+  EXPECT_EQ(mps::KinematicsTable::of_dimension(2), "plane_strain, plane_stress or axisymmetric");
   EXPECT_EQ(mps::KinematicsTable::of_dimension(3), "3d");
   EXPECT_TRUE(mps::supports_plasticity(Kinematics::plane_strain));
   EXPECT_FALSE(mps::supports_plasticity(Kinematics::plane_stress));
@@ -95,7 +95,9 @@ TEST(KinematicsTable, NamesDimensionsAndWhatEachSupports)
   EXPECT_TRUE(mps::KinematicsTable::with_name("plane_stress",
                                               [&](auto t) { found = decltype(t)::type::id; }));
   EXPECT_EQ(found, Kinematics::plane_stress);
-  EXPECT_FALSE(mps::KinematicsTable::with_name("axisymmetric", [](auto) {}));
+  EXPECT_TRUE(mps::is_axisymmetric(Kinematics::axisymmetric));
+  EXPECT_FALSE(mps::is_axisymmetric(Kinematics::plane_strain));
+  EXPECT_FALSE(mps::KinematicsTable::with_name("cylindrical", [](auto) {}));
 }
 
 TEST(BondingCriteria, EachResolvesItsColumnAndThreshold)

@@ -17,7 +17,8 @@ add_executable(test_mps_styles
   test_fix_dt.cpp
   test_heat_bonding.cpp
   test_bodies.cpp
-  test_correctness.cpp)
+  test_correctness.cpp
+  test_axisymmetric.cpp)
 target_link_libraries(test_mps_styles PRIVATE lammps_headers ${LAMMPS_LIBRARY} GTest::gtest
                       GTest::gmock mps_warnings)
 target_compile_definitions(test_mps_styles PRIVATE
@@ -44,7 +45,8 @@ gtest_discover_tests(test_mps_styles
 
 # Every suite of the executable; styles.mpi.npN.others runs any suite missing from this list.
 set(MPS_STYLE_SUITES MPSPlugin MPSDeckErrors MPSCollectiveErrors MPSRedefinition MPSPhysics
-    MPSTensorPhysics MPSPlanarPhysics MPSRestart MPSLog MPSAdaptiveStep MPSBodies MPSCorrectness)
+    MPSTensorPhysics MPSPlanarPhysics MPSRestart MPSLog MPSAdaptiveStep MPSBodies MPSCorrectness
+    MPSAxisymmetric)
 foreach(np 2 4)
   set(extra)
   if(np GREATER 2)

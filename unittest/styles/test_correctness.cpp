@@ -58,10 +58,9 @@ class MPSCorrectness : public MPSStyleTest {
 } // namespace
 
 // The step factor is measured once, on the particles as set up, for the settings and materials
-// it belongs to; a restart file keeps it. Measured again on the compressed block (as it was
-// before restart files kept it), the pairwise block's factor moves from 0.89 to about 0.75, and
-// so does the step fix mps/dt sets. The same pair_style issued again keeps it too; another one
-// measures anew.
+// it belongs to; a restart file keeps it (without it, the restarted run measured again on the
+// compressed block and fix mps/dt set another step). The same pair_style issued again keeps it
+// too; another one measures anew, on the compressed block as it is.
 TEST_F(MPSCorrectness, StepFactorSurvivesARestartWithFixDt)
 {
   const std::string restart = temp_path("factor.restart");
@@ -86,7 +85,11 @@ TEST_F(MPSCorrectness, StepFactorSurvivesARestartWithFixDt)
   EXPECT_EQ(evaluate("f_dt[1]"), before) << "the restarted run keeps the factor";
   set_pair("pairwise 3d re 2.0");
   command("run 0");
-  EXPECT_NE(evaluate("f_dt[1]"), before) << "other settings measure anew";
+  const double anew = evaluate("f_dt[1]");
+  EXPECT_NE(anew, before) << "other settings measure anew";
+  // on the compressed block, from the change of the forces (measured from the forces themselves,
+  // the compressed block's own forces swamped the perturbation: 4e-10 s)
+  EXPECT_GT(anew, 0.5 * before);
   close();
   remove_file(restart);
 }

@@ -69,8 +69,8 @@ TEST_F(MPSDeckErrors, KinematicsDoNotMatchDimension)
 {
   make_2d_block(6, 6);
   set_pair("tensor 3d");
-  EXPECT_LAMMPS_ERROR("mps/elastoplastic 3d does not match dimension 2: use plane_strain or "
-                      "plane_stress",
+  EXPECT_LAMMPS_ERROR("mps/elastoplastic 3d does not match dimension 2: use plane_strain, "
+                      "plane_stress or axisymmetric",
                       command("run 0"));
 
   open();
@@ -92,7 +92,7 @@ TEST_F(MPSDeckErrors, BadSettings)
                       "or pairwise",
                       command(ps + "lagrangian plane_strain"));
   EXPECT_LAMMPS_ERROR("Unknown pair_style mps/elastoplastic kinematics 'plane': use plane_strain, "
-                      "plane_stress or 3d",
+                      "plane_stress, 3d or axisymmetric",
                       command(ps + "tensor plane"));
   EXPECT_LAMMPS_ERROR("Illegal pair_style mps/elastoplastic command: missing argument",
                       command(ps + "tensor"));

@@ -145,7 +145,7 @@ TEST_F(MPSAdaptiveStep, WarnsWhenCompressionLowersTheEstimate)
 }
 
 // The estimate is scaled by the measured linear limit 2 / omega_max of the particles at the
-// first setup (power iteration, 40 force evaluations) when that is below l0 / c: free surfaces
+// first setup (power iteration, 41 force evaluations) when that is below l0 / c: free surfaces
 // and corners of a 3D pairwise block put it there; a periodic tensor lattice, whose limit is
 // about 1.6 l0 / c_P, keeps the factor 1. The measurement leaves no trace: the positions are
 // restored bitwise and the forces equal those of a second run 0, which measures nothing.
@@ -169,7 +169,7 @@ TEST_F(MPSAdaptiveStep, ScaledByTheLinearLimitOfTheBodyAsSetUp)
   close();
   const std::string text = read_text_file(logfile);
   EXPECT_THAT(text, ContainsRegex("linear limit of the particles as set up 2/omega_max [0-9.e-]+ "
-                                  "\\([0-9.]+ min l0/c, 40 force evaluations\\): the estimates "
+                                  "\\([0-9.]+ min l0/c, 41 force evaluations\\): the estimates "
                                   "are scaled by 0\\.[0-9]+"));
   EXPECT_GT(factor, 0.5);
   EXPECT_LT(factor, 0.99);

@@ -13,7 +13,9 @@
 namespace mps {
 
 // The families of particles 0..n-1 as a compressed row: the partners of i are j[c] for c in
-// [offset[i], offset[i + 1]), with weight w[c] and (pairwise only) reference length r0[c].
+// [offset[i], offset[i + 1]), with weight w[c] and (pairwise only) reference length r0[c]. In
+// axisymmetry a partner code may be ~j (negative): the mirror image of particle j across the
+// axis x = 0 (Positions<..., true> decodes it).
 // Weight: the stored type (float in the pair style: half the bytes, and every sum uses the
 // stored value, so the operators stay exact).
 template <class Weight> struct FamilyView {
@@ -26,17 +28,37 @@ template <class Weight> struct FamilyView {
   bool empty(int i) const { return offset[i] == offset[i + 1]; }
 };
 
+// The particle a partner code stands for (itself, or the particle whose mirror image it is).
+inline int partner_of(int code)
+{
+  return code < 0 ? ~code : code;
+}
+
 // Current and reference positions (rows, owned and ghost). PERIODIC: reference vectors take
 // the minimum image in the box the reference was made in (periodic axes, box lengths prd0).
-template <bool PERIODIC> struct Positions {
+// AXIS: a partner code ~j stands for the mirror image of j across the axis x = 0, at
+// (-x_j, y_j) now and (-X_j, Y_j) in the reference.
+template <bool PERIODIC, bool AXIS = false> struct Positions {
   const double *const *x = nullptr;
   const double *const *x0 = nullptr;
   const int *periodic = nullptr;
   const double *prd0 = nullptr;
 
-  template <int D> void reference(int i, int j, double *X) const
+  // the particle a partner code stands for, and whether it is its mirror image
+  static int index(int code)
   {
+    if constexpr (AXIS)
+      return partner_of(code);
+    else
+      return code;
+  }
+  static bool mirrored(int code) { return AXIS && code < 0; }
+
+  template <int D> void reference(int i, int code, double *X) const
+  {
+    const int j = index(code);
     for (int a = 0; a < D; a++) X[a] = x0[j][a] - x0[i][a];
+    if (mirrored(code)) X[0] = -x0[j][0] - x0[i][0];
     if constexpr (PERIODIC) {
       for (int a = 0; a < D; a++)
         if (periodic[a]) {
@@ -48,9 +70,11 @@ template <bool PERIODIC> struct Positions {
         }
     }
   }
-  template <int D> void current(int i, int j, double *dx) const
+  template <int D> void current(int i, int code, double *dx) const
   {
+    const int j = index(code);
     for (int a = 0; a < D; a++) dx[a] = x[j][a] - x[i][a];
+    if (mirrored(code)) dx[0] = -x[j][0] - x[i][0];
   }
 };
 
@@ -78,9 +102,9 @@ inline void family_moments(const Fam &fam, const Pos &pos, int i, Mat<3> &K, dou
 template <int D, class Fam, class Pos>
 inline double bond_vectors(const Fam &fam, const Pos &pos, int i, int c, double *X, double *dx)
 {
-  const int j = fam.j[c];
-  pos.template reference<D>(i, j, X);
-  pos.template current<D>(i, j, dx);
+  const int code = fam.j[c];
+  pos.template reference<D>(i, code, X);
+  pos.template current<D>(i, code, dx);
   return fam.w[c];
 }
 
@@ -110,6 +134,26 @@ template <int D> inline TensorParticle<D> load_tensor_coefficients(const double 
   c.k = row[D * D];
   return c;
 }
+// The coefficients of the mirror image of a particle across the axis, from its row [B, k, k F]
+// (axisymmetric rows carry k F): the image's hourglass part -k M F M, and its stress part
+// V M P A M with the radial row of opposite sign. The image stands for the material at -R,
+// whose weight 2 pi R A in the radial balance is minus the particle's; with it a uniform stress
+// with P_rr = P_tt is in equilibrium at the axis too, while the axial row keeps the form that
+// conserves axial momentum exactly (doc/theory.md, axisymmetric solids).
+inline TensorParticle<2> load_mirror_coefficients(const double *row)
+{
+  TensorParticle<2> c;
+  const double *kF = row + 5;
+  // stress part V P A = B + k F, reflected (M S M flips the off-diagonal signs)
+  const double s00 = row[0] + kF[0], s01 = -(row[1] + kF[1]);
+  const double s10 = -(row[2] + kF[2]), s11 = row[3] + kF[3];
+  c.B.a[0][0] = -s00 - kF[0];
+  c.B.a[0][1] = -s01 + kF[1];
+  c.B.a[1][0] = s10 + kF[2];
+  c.B.a[1][1] = s11 - kF[3];
+  c.k = row[4];
+  return c;
+}
 template <int D> inline void store_tensor_coefficients(const TensorParticle<D> &c, double *row)
 {
   for (int a = 0; a < D; a++)
@@ -131,7 +175,14 @@ inline void tensor_forces(int n, const Fam &fam, const Pos &pos, const double *c
     for (int c = fam.begin(i); c < fam.end(i); c++) {
       double X[D], dx[D];
       const double w = bond_vectors<D>(fam, pos, i, c, X, dx);
-      const auto cj = load_tensor_coefficients<D>(coef[fam.j[c]]);
+      const int code = fam.j[c];
+      TensorParticle<D> cj;
+      if constexpr (D == 2) {
+        cj = pos.mirrored(code) ? load_mirror_coefficients(coef[pos.index(code)])
+                                : load_tensor_coefficients<D>(coef[pos.index(code)]);
+      } else {
+        cj = load_tensor_coefficients<D>(coef[code]);
+      }
       double fij[D];
       tensor_pair_force<D>(ci, cj, w, X, dx, fij);
       for (int a = 0; a < D; a++) fi[a] += fij[a];
@@ -182,7 +233,7 @@ inline void pairwise_forces(int n, const Fam &fam, const Pos &pos, const double 
     const PairwiseParticle pi{theta[i], coef[i][0], coef[i][1]};
     double fi[D] = {};
     for (int c = fam.begin(i); c < fam.end(i); c++) {
-      const int j = fam.j[c];
+      const int j = pos.index(fam.j[c]);
       double r0, r, w, dx[D];
       const double eps = bond_strain<D>(fam, pos, i, c, r0, r, w, dx);
       const double pe = extension(i, c - fam.begin(i));

@@ -89,6 +89,15 @@ inline double largest_stretch(const double *F)
   return largest_stretch(M);
 }
 
+// The smallest principal stretch of an axisymmetric particle: of its in-plane block F and of its
+// hoop stretch (a ring squeezed towards the axis stiffens as 1 / F_tt^2 too).
+inline double smallest_stretch(const Mat<2> &F, double hoop)
+{
+  const double e = smallest_eigenvalue(right_cauchy_green(F));
+  const double s = e > 0.0 ? std::sqrt(e) : 0.0;
+  return std::fabs(hoop) < s ? std::fabs(hoop) : s;
+}
+
 // Running minimum of the stable step l0 lambda_min / w over particles, w = c + |v| the particle's
 // signal speed: keeps the smallest, that particle's stretch and its id (the lowest id among
 // equal steps, so the result does not depend on the order of the particles).

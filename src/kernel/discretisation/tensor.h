@@ -48,6 +48,14 @@ inline double hourglass_energy(const Mat<D> &F, const Mat<D> &K, double S, doubl
   return 0.5 * k_hourglass * (r > 0.0 ? r : 0.0);
 }
 
+// Axisymmetry: the radial force of a ring of initial volume V0 at radius r from its hoop
+// Kirchhoff stress tau_tt, -dE/dr of V0 W through the hoop stretch r / R: -V0 tau_tt / r, the
+// same on any reference (the increment's P_tt / R_ref is tau_tt / r).
+inline double hoop_force(double volume, double tau_tt, double r)
+{
+  return -volume * tau_tt / r;
+}
+
 // Pair force on i (minus on j) from the coefficients of both ends.
 template <int D>
 inline void tensor_pair_force(const TensorParticle<D> &ci, const TensorParticle<D> &cj, double w,

@@ -66,4 +66,15 @@ inline void contact_force(const ContactLaw &c, const double *dx, const double *d
   }
 }
 
+// The contact of two rings of an axisymmetric section, from the planar force f (per unit length)
+// and energy e of the pair: the rings touch along a circle of radius rbar = (xi + xj) / 2, so both
+// scale by 2 pi rbar; the circle's length changes with x_i, which adds -dE/dx_i = -pi e along x.
+template <int D> inline void ring_contact(double xi, double xj, double *f, double &e)
+{
+  const double length = 3.14159265358979323846 * (xi + xj);
+  for (int a = 0; a < D; a++) f[a] *= length;
+  f[0] -= 3.14159265358979323846 * e;
+  e *= length;
+}
+
 } // namespace mps

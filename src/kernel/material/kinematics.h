@@ -1,6 +1,7 @@
 // The kinematics of a solid: how the particles' space maps onto the material law. A kinematics
 // is a struct with name (its pair_style keyword), id, the space and law dimensions, what it
-// supports (J2 plasticity of the tensor formulation, an updated reference) and lambda(E, nu),
+// supports (J2 plasticity of the tensor formulation, an updated reference), whether it is a
+// section of a solid of revolution (axisymmetric: x = r >= 0, y the axis) and lambda(E, nu),
 // the first Lame constant of its law. The tensor formulation's loops are instantiated per
 // kinematics (MPSTensor). Adding one is a struct here (or a header of its own) and a line in the
 // table.
@@ -9,10 +10,11 @@
 #include "kernel/model_table.h"
 
 #include <string>
+#include <vector>
 
 namespace mps {
 
-enum class Kinematics { plane_stress, plane_strain, three_d };
+enum class Kinematics { plane_stress, plane_strain, three_d, axisymmetric };
 
 // 2D, no strain normal to the plane: the 3D law with F_zz = 1
 struct PlaneStrain {
@@ -20,6 +22,7 @@ struct PlaneStrain {
   static constexpr Kinematics id = Kinematics::plane_strain;
   static constexpr int space_dimension = 2, law_dimension = 3;
   static constexpr bool plasticity = true, updated_reference = true;
+  static constexpr bool axisymmetric = false;
   static double lambda(double E, double nu) { return nu * E / ((1.0 + nu) * (1.0 - 2.0 * nu)); }
 };
 
@@ -29,6 +32,7 @@ struct PlaneStress {
   static constexpr Kinematics id = Kinematics::plane_stress;
   static constexpr int space_dimension = 2, law_dimension = 2;
   static constexpr bool plasticity = false, updated_reference = false;
+  static constexpr bool axisymmetric = false;
   static double lambda(double E, double nu) { return nu * E / ((1.0 + nu) * (1.0 - nu)); }
 };
 
@@ -37,6 +41,19 @@ struct ThreeD {
   static constexpr Kinematics id = Kinematics::three_d;
   static constexpr int space_dimension = 3, law_dimension = 3;
   static constexpr bool plasticity = true, updated_reference = true;
+  static constexpr bool axisymmetric = false;
+  static double lambda(double E, double nu) { return PlaneStrain::lambda(E, nu); }
+};
+
+// A solid of revolution as its section: x = r >= 0 (the axis at x = 0), y = z the axis, the
+// 3D law with the hoop stretch F_tt = r / R; each particle is a ring of volume 2 pi R A
+// (doc/theory.md, axisymmetric solids)
+struct Axisymmetric {
+  static constexpr const char *name = "axisymmetric";
+  static constexpr Kinematics id = Kinematics::axisymmetric;
+  static constexpr int space_dimension = 2, law_dimension = 3;
+  static constexpr bool plasticity = true, updated_reference = true;
+  static constexpr bool axisymmetric = true;
   static double lambda(double E, double nu) { return PlaneStrain::lambda(E, nu); }
 };
 
@@ -48,17 +65,19 @@ template <class... Ks> struct KinematicsList : ModelTable<Ks...> {
     ((Ks::id == k ? (found = index, ++index) : ++index), ...);
     return KinematicsList::with_index(found, body);
   }
-  // the keywords of the kinematics of space dimension dim, "a or b"
+  // the keywords of the kinematics of space dimension dim, "a, b or c"
   static std::string of_dimension(int dim)
   {
+    std::vector<std::string> names;
+    ((Ks::space_dimension == dim ? names.push_back(Ks::name) : void()), ...);
     std::string s;
-    int n = 0;
-    ((Ks::space_dimension == dim ? (s += (n++ ? " or " : "") + std::string(Ks::name), 0) : 0), ...);
+    for (size_t k = 0; k < names.size(); k++)
+      s += (k == 0 ? "" : (k + 1 == names.size() ? " or " : ", ")) + names[k];
     return s;
   }
 };
 
-using KinematicsTable = KinematicsList<PlaneStrain, PlaneStress, ThreeD>;
+using KinematicsTable = KinematicsList<PlaneStrain, PlaneStress, ThreeD, Axisymmetric>;
 
 inline const char *kinematics_name(Kinematics k)
 {
@@ -76,6 +95,10 @@ inline int space_dimension(Kinematics k)
 inline bool supports_plasticity(Kinematics k)
 {
   return KinematicsTable::with_id(k, [](auto t) { return decltype(t)::type::plasticity; });
+}
+inline bool is_axisymmetric(Kinematics k)
+{
+  return KinematicsTable::with_id(k, [](auto t) { return decltype(t)::type::axisymmetric; });
 }
 inline bool supports_updated_reference(Kinematics k)
 {
