@@ -191,17 +191,16 @@ void PairMPSElastoplastic::init_style()
   std::vector<double> vmax(ntypes + 1, 0.0), all(ntypes + 1, 0.0);
   if (!atom->rmass)
     for (int t = 1; t <= ntypes; t++) vmax[t] = atom->mass[t] / mat[type_material[t]].density;
-  // (at the radius of the reference configuration once there is one: the internal fix holds it,
-  // restored from a restart file when it is created)
+  // (at the initial radius: the internal fix holds the reference, restored from a restart file
+  // when it is created)
   fixref = dynamic_cast<FixMPSReference *>(modify->get_fix_by_id(FIX_ID));
   if (!fixref)
     fixref =
         dynamic_cast<FixMPSReference *>(modify->add_fix(fmt::format("{} all {}", FIX_ID, FIX_ID)));
-  double **radius = fixref->built ? fixref->x0 : atom->x;
   for (int i = 0; i < atom->nlocal && atom->rmass; i++) {
     const int t = atom->type[i];
     vmax[t] = MAX(vmax[t], mps_planar_measure(axis, atom->rmass[i] / mat[type_material[t]].density,
-                                              radius[i][0]));
+                                              initial_radius(i)));
   }
   MPI_Allreduce(vmax.data(), all.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
   double remax = 0.0;
@@ -318,6 +317,14 @@ void PairMPSElastoplastic::init_style()
   // the widest channel: the formulation's, or the plastic state the bonding criteria read
   comm_forward = std::max(form->forward_width(), contact_model->criterion_count());
   print_laws();
+}
+
+// The radius of owned atom i in the initial configuration: its reference radius divided by the
+// reference's own hoop stretch (fref_tt = r_ref / R0), or its position before there is one.
+double PairMPSElastoplastic::initial_radius(int i) const
+{
+  if (!fixref->built) return atom->x[i][0];
+  return fixref->fref ? fixref->x0[i][0] / fixref->fref[i][8] : fixref->x0[i][0];
 }
 
 // The particles of a type, as the families are built from them, cannot fill more than the box

@@ -134,6 +134,7 @@ class PairMPSElastoplastic : public Pair, public MPSForwarder {
   const MPSChannel *sending = nullptr; // the channel of the forward_comm under way
 
   void check_particle_volumes();
+  double initial_radius(int i) const;
   void print_laws();
   uint64_t settings_key() const;
   void internal_forces(int eflag, int vflag);

@@ -4,7 +4,7 @@
 # with the paper's eq. 7 (Schmidt et al. 2006) from the material file beside it:
 #   V_crit = sqrt(F1 4 sigma_TS (1 - (T_i - T_R)/(T_m - T_R)) / rho + F2 c_p (T_m - T_i)),
 #   F1 = 1.2, F2 = 0.3, T_i = T_R = the material's reference temperature (the deck's state).
-# Usage: tools/vcrit.sh [--3d] [--case CASE] [--lo 100] [--hi 1000] [--tol 25] [--jobs 2]
+# Usage: tools/vcrit.sh [--3d | --axi] [--case CASE] [--lo 100] [--hi 1000] [--tol 25] [--jobs 2]
 #                       [--lmp PATH] [--plugin PATH] [-- extra lmp -var pairs]
 #   2D (examples/coldspray/in.coldspray, the paper's 20 mm scenes): cases ti_ti, cu_cu, cu_steel;
 #     the runs are total Lagrangian with the deck's fixed step (-var update 0 -var adapt 0), the
@@ -13,18 +13,22 @@
 #     ss_ss, ti_ti, on the deck's defaults (updated reference, fix mps/dt, conduction, the
 #     instability criterion); e.g. -- -var d 25e-6 -var n 12, or -- -var criterion strain
 #     -var bond 0.3.
+#   --axi (examples/coldspray/in.coldspray_axi, the same cases and defaults in axisymmetry: the
+#     section of the sphere, n particles across its diameter, default 32); e.g. -- -var d 25e-6
+#     -var n 32.
 # Every run prints its outcome, coefficient of restitution, bonded pairs, the particles past
 # adiabatic shear instability, the largest plastic strain and temperature, and its wall time;
 # the end prints the bracket, the runs at its two ends, and the cost (wall and core seconds).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
-case='' lo=100 hi=1000 tol=25 jobs=2 three=no
+case='' lo=100 hi=1000 tol=25 jobs=2 three=no axi=no
 lmp=${LMP:-$(sed -n 's/^LAMMPS_EXECUTABLE:FILEPATH=//p' "$here/build/CMakeCache.txt" 2>/dev/null)}
 plugin=$here/build/mpsplugin.so
 extra=()
 while [ $# -gt 0 ]; do
   case $1 in
     --3d) three=yes; shift; continue ;;
+    --axi) axi=yes; shift; continue ;;
     --case) case=$2 ;;
     --lo) lo=$2 ;;
     --hi) hi=$2 ;;
@@ -40,6 +44,9 @@ done
 [ -x "$lmp" ] || { echo "vcrit: no lmp (build first, or --lmp PATH)" >&2; exit 2; }
 if [ $three = yes ]; then
   deck=$here/examples/coldspray/in.coldspray3d tag=coldspray3d pins=()
+  case=${case:-cu_cu}
+elif [ $axi = yes ]; then
+  deck=$here/examples/coldspray/in.coldspray_axi tag=coldspray_axi pins=()
   case=${case:-cu_cu}
 else
   deck=$here/examples/coldspray/in.coldspray tag=coldspray pins=(-var update 0 -var adapt 0)
@@ -125,6 +132,7 @@ while [ $((hi - lo)) -gt "$tol" ]; do
     if [ "$(outcome $a)" = adhered ]; then hi=$a; else lo=$a; fi
   fi
   for x in $lo $hi; do [ "$(outcome $x)" != error ] || { echo "vcrit: the run at $x m/s failed (log kept in $work/v$x)"; trap - EXIT; exit 1; }; done
+  echo "vcrit: bracket $lo - $hi m/s after $(ls -d "$work"/v* | wc -l) runs, $(cat "$work"/v*/wall | awk '{s += $1} END {printf "%.0f", s}') core-seconds" >&2
 done
 echo "at the bracket's ends:"
 header

@@ -101,6 +101,21 @@ mps_add_deck_test(NAME validation.coldspray3d.cu_cu_600.np2 DECK ${coldspray}/in
                   NP 2 VARS "case=cu_cu;v=600;n=8;expect=adhered"
                   CHECK_LOG "MPS CHECK PASS coldspray3d adhered" LABELS validation coldspray)
 
+# The axisymmetric deck (examples/coldspray/in.coldspray_axi), 25 um copper at 12 particles
+# across the sphere on its defaults: tools/vcrit.sh --axi brackets V_crit at 456-471 m/s (3D at
+# the same n: 451-464 m/s, bench/axisymmetric/results.md); it must rebound at 400 m/s and adhere
+# at 550 m/s, on 1, 2 and 4 ranks (the mirror partners cross the ranks' boundaries).
+foreach(np 1 2 4)
+  mps_add_deck_test(NAME validation.coldspray_axi.cu_cu_25um.v400.np${np}
+                    DECK ${coldspray}/in.coldspray_axi NP ${np}
+                    VARS "case=cu_cu;v=400;d=25e-6;n=12;expect=rebounded"
+                    CHECK_LOG "MPS CHECK PASS coldspray_axi rebounded" LABELS validation coldspray)
+  mps_add_deck_test(NAME validation.coldspray_axi.cu_cu_25um.v550.np${np}
+                    DECK ${coldspray}/in.coldspray_axi NP ${np}
+                    VARS "case=cu_cu;v=550;d=25e-6;n=12;expect=adhered"
+                    CHECK_LOG "MPS CHECK PASS coldspray_axi adhered" LABELS validation coldspray)
+endforeach()
+
 # The predicted critical velocity of a 25 um OFHC copper sphere on copper at n = 8 (issue 17,
 # doc/coldspray.md "Predicting bonding"): tools/vcrit.sh --3d brackets it at 560-583 m/s, inside
 # the measured 550-570 m/s (Assadi et al. 2003). The deck's defaults (instability criterion,
@@ -198,6 +213,15 @@ mps_add_deck_test(NAME validation.taylor.bilinear.nr4 DECK ${taylor}/in.taylor N
 mps_add_deck_test(NAME validation.taylor.wilkins.total_lagrangian.nr4 DECK ${taylor}/in.taylor
                   NP 2 VARS "case=wilkins;nr=4;update=0;hg=0.5;adapt=0;cfl=0.3;tol_L=5;tol_R=30"
                   CHECK_LOG "MPS CHECK PASS taylor" LABELS validation plastic)
+
+# The axisymmetric bilinear bar (examples/taylor/in.taylor_axi) at 8 rings per radius on 2 ranks,
+# the deck's defaults: measured Lf -0.00 %, Rf -6.65 % against converged FE (21.45 / 7.22 mm;
+# bench/axisymmetric/results.md: Rf converges from below, -2.7 % at nr 16). Bounds: Lf 1.5 %,
+# Rf 8 % (6.64-7.80 mm: the nr 4 foot, 6.14 mm, fails, and so does a foot that loses the hoop
+# term and spreads like the plane-strain strip, 11.9 mm).
+mps_add_deck_test(NAME validation.taylor_axi.bilinear.nr8 DECK ${taylor}/in.taylor_axi NP 2
+                  VARS "case=bilinear;nr=8;tol_L=1.5;tol_R=8" CHECK_LOG "MPS CHECK PASS taylor_axi"
+                  LABELS validation plastic)
 
 # Plane-strain Taylor strip (examples/taylor/in.strip), the deck's defaults (updated reference,
 # update 0.3, hourglass 0.2, fix mps/dt 0.5; the same with the fixed 0.08 l0/c_P): before the families' reach followed the stretch

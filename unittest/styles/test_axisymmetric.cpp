@@ -374,7 +374,10 @@ TEST_F(MPSAxisymmetric, RestartContinuesToTheBit)
   const std::string data = cylinder_data(12, 14), restart = temp_path("axi.restart");
   load_plugin();
   commands(impact_deck(data, copper()));
-  commands({"run 150", "write_restart " + restart, "run 0"});
+  commands(
+      {"compute cp all pair mps/elastoplastic", "thermo_style custom step c_cp[4]", "run 250"});
+  ASSERT_GT(evaluate("c_cp[4]"), 0.0) << "the reference moved before the restart file";
+  commands({"write_restart " + restart, "run 0"});
   const auto f0 = forces();
   const double dt0 = evaluate("dt"), work0 = evaluate("f_plast");
   command("run 150");
@@ -394,4 +397,29 @@ TEST_F(MPSAxisymmetric, RestartContinuesToTheBit)
   command("run 150");
   EXPECT_EQ(max_abs_difference(x, positions()), 0.0);
   remove_file(restart);
+}
+
+// The spacing of a ring is that of its section at the initial radius: a run that follows
+// reference updates (which move the reference radius) reports the same spacing, and re with it.
+TEST_F(MPSAxisymmetric, SpacingStaysThatOfTheInitialSection)
+{
+  ntypes = 2;
+  const std::string data = cylinder_data(12, 14), log = temp_path("spacing.log");
+  open(log);
+  load_plugin();
+  commands(impact_deck(data, copper()));
+  commands(
+      {"compute cp all pair mps/elastoplastic", "thermo_style custom step c_cp[4]", "run 300"});
+  ASSERT_GT(evaluate("c_cp[4]"), 0.0);
+  command("run 0");
+  close();
+  const std::string text = read_text_file(log);
+  remove_file(log);
+  const std::string key = "material Cu_OFHC: l0 ";
+  std::vector<std::string> seen;
+  for (auto at = text.find(key); at != std::string::npos; at = text.find(key, at + 1))
+    seen.push_back(text.substr(at + key.size(), 12));
+  ASSERT_EQ(seen.size(), 4u); // two types, two runs
+  EXPECT_EQ(seen[2], seen[0]);
+  EXPECT_EQ(seen[3], seen[1]);
 }
