@@ -22,10 +22,12 @@ void LAMMPS_NS::mps_check_axisymmetric_deck(LAMMPS *lmp)
     error->all(FLERR, "Pair style mps/elastoplastic axisymmetric: x is the radius, it cannot be "
                       "periodic (boundary f or s in x; y, the axis, may be periodic)");
   if (domain->boxlo[0] != 0.0)
-    error->all(FLERR,
-               "Pair style mps/elastoplastic axisymmetric: the axis is x = 0, so the box must "
-               "start there (its lower x bound is {:.6g}; boundary f in x keeps it)",
-               domain->boxlo[0]);
+    error->all(
+        FLERR,
+        "Pair style mps/elastoplastic axisymmetric: the axis is x = 0, so the box must "
+        "start there (its lower x bound is {:.6g}; boundary f or fs in x keeps it, fs letting "
+        "the rim move out)",
+        domain->boxlo[0]);
   if (!atom->rmass_flag)
     error->all(FLERR, "Pair style mps/elastoplastic axisymmetric needs per-atom masses (each "
                       "particle is a ring of mass rho 2 pi R l0^2): an atom style with them "

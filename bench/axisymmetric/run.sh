@@ -2,10 +2,12 @@
 # Axisymmetric solids against FE and against the plugin's own 3D runs, for doc/validation.md
 # ("Axisymmetric solids") and bench/axisymmetric/results.md:
 #   taylor   the bilinear Taylor bar (examples/taylor/in.taylor_axi -var case bilinear) at nr 4,
-#            6, 8, 12, 16, 24, 32 rings per radius; the CalculiX CAX8 runs of bench/fe and the
-#            3D rows of doc/validation.md 6.3 are the references
-#   jc       the Johnson-Cook copper bar at 225 m/s (-var case fast -var speed 225) at nr 4, 6, 8,
-#            10, 12, 16 (3D: doc/validation.md 6.3)
+#            6, 8, 12, 16, 24, 32 rings per radius, and in 3D (in.taylor) at nr 4, 6, 8, 10; the
+#            CalculiX CAX8 runs of bench/fe are the reference
+#   jc       the Johnson-Cook copper bar at 225 m/s (-var case fast -var speed 225), axisymmetric
+#            at nr 4, 6, 8, 10, 12, 16 and 3D at nr 4, 6, 8
+#   threshold the bilinear bar at update 0.15 and 0.5 (0.3 is the default), axisymmetric at nr 8
+#            and 12, 3D at nr 6 and 8
 #   compare  the 25 um Cu/Cu impact in axisymmetry (in.coldspray_axi) and in 3D (in.coldspray3d)
 #            at n = 8, 12 and 16 and 400, 500, 600, 700 m/s (3D n = 16: 10-17 min a run)
 #   vcrit    tools/vcrit.sh --axi bisections of Cu/Cu 25 um at n = 8, 12 (one run at a time,
@@ -43,7 +45,7 @@ SPEEDS="400 500 600 700"
 one() { # NAME DIR DECK lmp-args...: one run, unless its log ends with the deck's result line
   local name=$1 dir=$2 deck=$3; shift 3
   local d=$OUT/runs/$name
-  [ -s "$d/log.lammps" ] && grep -q "^MPS \(taylor_axi\|coldspray\)" "$d/log.lammps" && return 0
+  [ -s "$d/log.lammps" ] && grep -q "^MPS \(taylor\|coldspray\)" "$d/log.lammps" && return 0
   mkdir -p "$d"
   cp "$REPO/examples/$dir/$deck" "$d/deck"
   (cd "$d" && /usr/bin/time -f "%e" -o wall "$LMP_BIN" -in deck -var src "$REPO/examples/$dir" \
@@ -61,10 +63,18 @@ vc() { # NAME JOBS vcrit-args...: one bisection, unless its table is there
 if [ $REPORT -eq 0 ]; then
   if want taylor; then
     for nr in 4 6 8 12 16 24 32; do one taylor_$nr taylor in.taylor_axi -var case bilinear -var nr $nr; done
+    for nr in 4 6 8 10; do one taylor3d_$nr taylor in.taylor -var case bilinear -var nr $nr; done
   fi
   if want jc; then
     for nr in 4 6 8 10 12 16; do
       one jc225_$nr taylor in.taylor_axi -var case fast -var speed 225 -var nr $nr
+    done
+    for nr in 4 6 8; do one jc225_3d_$nr taylor in.taylor -var case fast -var speed 225 -var nr $nr; done
+  fi
+  if want threshold; then
+    for u in 0.15 0.5; do
+      for nr in 8 12; do one taylor_${nr}_u$u taylor in.taylor_axi -var case bilinear -var nr $nr -var update $u; done
+      for nr in 6 8; do one taylor3d_${nr}_u$u taylor in.taylor -var case bilinear -var nr $nr -var update $u; done
     done
   fi
   if want compare; then
@@ -74,6 +84,8 @@ if [ $REPORT -eq 0 ]; then
         one 3d_n${n}_$v coldspray in.coldspray3d -var case cu_cu -var d 25e-6 -var n $n -var v $v
       done
     done
+    # the 3D bracket at n = 16 (400 adheres): a bisection there costs about an hour
+    one 3d_n16_370 coldspray in.coldspray3d -var case cu_cu -var d 25e-6 -var n 16 -var v 370
   fi
   if want vcrit; then
     vc vcrit_axi_n8 1 --case cu_cu --lo 300 --hi 800 --tol 20 -- -var d 25e-6 -var n 8
@@ -88,39 +100,52 @@ fi
 
 # the tables, from the logs
 field() { sed -n "$2" "$1" | head -1; }
-taylor_row() { # LOG: Lf Rf eps_p atoms updates
-  sed -n 's/^MPS taylor_axi [a-z]* nr [0-9]*[^:]*: Lf \([0-9.]*\) mm[^R]*Rf \([0-9.]*\) mm.*max plastic strain \([0-9.]*\), atoms \([0-9]*\).*reference updates \([0-9]*\).*/\1 \2 \3 \4 \5/p' "$1"
-}
 steps() { sed -n 's/^MPS   criterion .* time [0-9.]* ns, \([0-9]*\) steps/\1/p' "$1"; }
 atoms() { sed -n 's/^Created \([0-9]*\) atoms/\1/p' "$1" | awk '{s += $1} END {print s}'; }
+bar_row() { # NAME FORM NR L0(mm): a row of the bar tables, from either deck's result lines
+  local d=$OUT/runs/$1 f=$OUT/runs/$1/log.lammps
+  [ -s "$f" ] || return 0
+  local line L R mean eps atoms upd
+  line=$(grep -m1 '^MPS taylor\(_axi\)\? [a-z]* nr [0-9]*[ :]' "$f" || true)
+  [ -n "$line" ] || { printf '| %s | %s | %s |\n' "$2" "$3" "$(grep -m1 '^ERROR' "$f" || echo 'no result')"; return 0; }
+  L=$(echo "$line" | sed -n 's/.*: Lf \([0-9.]*\) mm.*/\1/p')
+  R=$(echo "$line" | sed -n 's/.*, Rf \([0-9.]*\) mm.*/\1/p')
+  [ -n "$L" ] || L=$(echo "$line" | sed -n 's/.*Lf\/L0 \([0-9.]*\) .*/\1/p' | awk -v l="$4" '{printf "%.3f", $1 * l}')
+  [ -n "$R" ] || R=$(echo "$line" | sed -n 's/.*Rf\/R0 \([0-9.]*\) .*/\1/p' | awk -v r="$5" '{printf "%.3f", $1 * r}')
+  mean=$(sed -n 's/^MPS taylor .*foot edge by azimuth: .*mean \([0-9.]*\) mm.*/\1/p' "$f")
+  eps=$(echo "$line" | sed -n 's/.*max plastic strain \([0-9.]*\).*/\1/p')
+  [ -n "$eps" ] || eps=$(grep -A1 '^ *Step' "$f" | tail -1 | awk '{print $6}')
+  atoms=$(echo "$line" | sed -n 's/.*atoms \([0-9]*\).*/\1/p')
+  upd=$(echo "$line" | sed -n 's/.*reference updates \([0-9]*\).*/\1/p')
+  printf '| %s | %s | %s | %s | %s | %s | %s | %s | %s |\n' "$2" "$3" "$atoms" "$L" "$R" \
+    "${mean:-$R}" "$eps" "$upd" "$(cat "$d/wall" 2>/dev/null)"
+}
 
-echo "## bilinear Taylor bar, axisymmetric (FE CAX8 at 4/6/8/10 elements: Lf 21.406/21.390/21.386/21.395 mm, Rf 7.099/7.152/7.181/7.198 mm)"
-echo "| nr | particles | Lf (mm) | Rf (mm) | Rf against 7.22 mm | max eps_p | updates | wall (s) |"
-echo "|---|---|---|---|---|---|---|---|"
-for nr in 4 6 8 12 16 24 32; do
-  f=$OUT/runs/taylor_$nr/log.lammps
-  [ -s "$f" ] || continue
-  read -r L R e a u <<< "$(taylor_row "$f")" || true
-  [ -n "${R:-}" ] || continue
-  printf '| %s | %s | %s | %s | %+.2f %% | %s | %s | %s |\n' $nr $a $L $R \
-    "$(echo "100 * ($R - 7.22) / 7.22" | bc -l)" $e $u "$(cat "$OUT/runs/taylor_$nr/wall")"
+echo "## bilinear Taylor bar (CalculiX CAX8 at 4/6/8/10 elements: Lf 21.406/21.390/21.386/21.395 mm, Rf 7.099/7.152/7.181/7.198 mm; converged FE about 7.22 mm)"
+echo "| form | nr | particles | Lf (mm) | Rf (mm), largest | Rf (mm), mean over azimuth | max eps_p | updates | wall (s) |"
+echo "|---|---|---|---|---|---|---|---|---|"
+for nr in 4 6 8 12 16 24 32; do bar_row taylor_$nr axi $nr 32.4 3.2; done
+for nr in 4 6 8 10; do bar_row taylor3d_$nr 3D $nr 32.4 3.2; done
+echo "## the update threshold (bilinear bar)"
+echo "| form | nr, update | particles | Lf (mm) | Rf (mm), largest | Rf (mm), mean over azimuth | max eps_p | updates | wall (s) |"
+echo "|---|---|---|---|---|---|---|---|---|"
+for nr in 8 12; do
+  for u in 0.15 0.3 0.5; do
+    n=taylor_${nr}_u$u; [ $u = 0.3 ] && n=taylor_$nr
+    bar_row $n axi "$nr, $u" 32.4 3.2
+  done
 done
-
-echo "## Johnson-Cook copper bar at 225 m/s, axisymmetric"
-echo "| nr | particles | Lf (mm) | Rf (mm) | largest radius (R0) | max eps_p | wall (s) |"
-echo "|---|---|---|---|---|---|---|"
-for nr in 4 6 8 10 12 16; do
-  f=$OUT/runs/jc225_$nr/log.lammps
-  [ -s "$f" ] || continue
-  line=$(grep '^MPS taylor_axi fast' "$f" || true)
-  [ -n "$line" ] || continue
-  printf '| %s | %s | %s | %s | %s | %s | %s |\n' $nr \
-    "$(echo "$line" | sed -n 's/.*atoms \([0-9]*\).*/\1/p')" \
-    "$(echo "$line" | sed -n 's/.*: Lf \([0-9.]*\) mm.*/\1/p')" \
-    "$(echo "$line" | sed -n 's/.*Rf \([0-9.]*\) mm.*/\1/p')" \
-    "$(echo "$line" | sed -n 's/.*max radius \([0-9.]*\) R0.*/\1/p')" \
-    "$(echo "$line" | sed -n 's/.*max plastic strain \([0-9.]*\).*/\1/p')" "$(cat "$OUT/runs/jc225_$nr/wall")"
+for nr in 6 8; do
+  for u in 0.15 0.3 0.5; do
+    n=taylor3d_${nr}_u$u; [ $u = 0.3 ] && n=taylor3d_$nr
+    bar_row $n 3D "$nr, $u" 32.4 3.2
+  done
 done
+echo "## Johnson-Cook copper bar at 225 m/s (L0 34.5 mm, R0 3.9 mm)"
+echo "| form | nr | particles | Lf (mm) | Rf (mm), largest | Rf (mm), mean over azimuth | max eps_p | updates | wall (s) |"
+echo "|---|---|---|---|---|---|---|---|---|"
+for nr in 4 6 8 10 12 16; do bar_row jc225_$nr axi $nr 34.5 3.9; done
+for nr in 4 6 8; do bar_row jc225_3d_$nr 3D $nr 34.5 3.9; done
 
 echo "## Cu/Cu 25 um: axisymmetric (axi) against 3D"
 echo "| n | v (m/s) | form | outcome | COR | flattening | crater (um) | eps_p particle/substrate | T_max particle/substrate (K) | particles | steps | wall (s) |"
