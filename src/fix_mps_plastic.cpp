@@ -182,6 +182,16 @@ void FixMPSPlastic::keep_state(int i)
   memcpy(trial[i], state[i], NVALUES * sizeof(double));
 }
 
+void FixMPSPlastic::absorb_work(int i, double W, const mps::MaterialLaw &law, double V)
+{
+  const double rho_cp_V = law.data.density * law.data.specific_heat * V;
+  const double dT = rho_cp_V > 0.0 ? law.data.taylor_quinney * W / rho_cp_V : 0.0;
+  for (double *row : {state[i], trial[i]}) {
+    row[mps::plastic::work] += W;
+    row[mps::plastic::temperature] += dT;
+  }
+}
+
 void FixMPSPlastic::set_arrays(int i)
 {
   init_state(i);

@@ -13,6 +13,7 @@ FixStyle(mps/plastic,FixMPSPlastic);
 
 #include "fix.h"
 
+#include "kernel/material/material_law.h"
 #include "kernel/material/plastic_state.h"
 
 #include <string>
@@ -56,6 +57,10 @@ class FixMPSPlastic : public Fix {
   double **trial;
   // a particle that carries no stress this step (detached) keeps its committed state
   void keep_state(int i);
+  // Work W dissipated in owned particle i (volume V) outside the J2 flow (the hourglass energy of
+  // a replaced reference): added to its plastic work, and by the Taylor-Quinney fraction of its
+  // material to its temperature, in the committed and the trial state.
+  void absorb_work(int i, double W, const mps::MaterialLaw &law, double V);
   // per atom: the equivalent plastic strain increment of the last step, where the next
   // return's iteration starts (moves with the atom, and in restart files)
   double *last_increment;

@@ -12,6 +12,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "math_const.h"
 #include "update.h"
 
 #include <algorithm>
@@ -248,7 +249,8 @@ void MPSContact::refresh(NeighList *list)
 }
 
 template <int D, bool EFLAG, bool VFLAG>
-tagint MPSContact::compute(const double *const *interface_state, const MPSTally &t, Counts &counts,
+tagint MPSContact::compute(const double *const *interface_state,
+                           const double *const *committed_state, const MPSTally &t, Counts &counts,
                            std::string &message) const
 {
   const int nlocal = atom->nlocal;
@@ -283,7 +285,15 @@ tagint MPSContact::compute(const double *const *interface_state, const MPSTally 
       const double indicator = interface_state ? criterion_value(interface_state, lw, i, j) : 0.0;
       // each pair is seen from both ends: count halves
       if (r < lw.distance) counts.touching += 0.5;
-      if (mps::bonded(lw, indicator)) counts.bonded += 0.5;
+      const bool bonded_now = mps::bonded(lw, indicator);
+      if (bonded_now) counts.bonded += 0.5;
+      if (committed_state &&
+          bonded_now != mps::bonded(lw, criterion_value(committed_state, lw, i, j))) {
+        double well;
+        mps::cohesive_force(lw, r, well);
+        if (axis) well *= MathConst::MY_PI * (x[i][0] + x[j][0]);
+        counts.wells += (bonded_now ? -0.5 : 0.5) * well;
+      }
       double fij[D], e;
       mps::contact_force<D>(lw, dx, dv, r, indicator, fij, e);
       // axisymmetry: the pair is two rings touching along a circle of radius rbar = (x_i +
@@ -363,8 +373,8 @@ void MPSContact::count_pairs(const double *const *interface_state, int i, int &t
 
 // the loops the pair style runs: one per dimension and tally combination
 #define MPS_CONTACT_INSTANCE(D, E, V)                                                              \
-  template tagint MPSContact::compute<D, E, V>(const double *const *, const MPSTally &, Counts &,  \
-                                               std::string &) const;
+  template tagint MPSContact::compute<D, E, V>(const double *const *, const double *const *,       \
+                                               const MPSTally &, Counts &, std::string &) const;
 MPS_CONTACT_INSTANCE(2, false, false)
 MPS_CONTACT_INSTANCE(2, false, true)
 MPS_CONTACT_INSTANCE(2, true, false)

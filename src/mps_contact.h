@@ -12,6 +12,7 @@
 #include "kernel/interaction/bonding.h"
 #include "kernel/interaction/contact.h"
 #include "kernel/material/material_file.h"
+#include "kernel/math/exact_sum.h"
 
 #include <string>
 #include <vector>
@@ -44,6 +45,10 @@ class MPSContact : protected Pointers {
   struct Counts {
     double touching = 0.0; // closer than the contact distance
     double bonded = 0.0;   // bonded by adhesion
+    // the cohesive wells of the pairs that bonded in this evaluation, less those that unbonded:
+    // the potential energy takes a well -F R / 2 (at most) the moment a pair bonds, which no
+    // force feels (kernel/interaction/contact.h)
+    mps::ExactSum wells;
   };
 
   explicit MPSContact(class LAMMPS *);
@@ -64,11 +69,12 @@ class MPSContact : protected Pointers {
   // sorted by atom ID
   void refresh(class NeighList *list);
   // Forces on the owned atoms. interface_state (owned and ghost, or null without adhesion): the
-  // plastic state rows (mps::plastic) the bonding criteria read. Returns the lowest atom ID of a
-  // pair whose particles coincide (0: none), with the message for it.
+  // plastic state rows (mps::plastic) the bonding criteria read; committed_state: the same rows
+  // of the step before (whether a pair was bonded then). Returns the lowest atom ID of a pair
+  // whose particles coincide (0: none), with the message for it.
   template <int D, bool EFLAG, bool VFLAG>
-  tagint compute(const double *const *interface_state, const MPSTally &t, Counts &counts,
-                 std::string &message) const;
+  tagint compute(const double *const *interface_state, const double *const *committed_state,
+                 const MPSTally &t, Counts &counts, std::string &message) const;
   // The columns of the plastic state the criteria of the run read (forwarded to the ghosts):
   // the first and how many, from the criteria's own columns (set by init_one)
   int criterion_first() const { return column_first; }

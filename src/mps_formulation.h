@@ -12,6 +12,7 @@
 #include "mps_tally.h"
 
 #include "kernel/material/material_law.h"
+#include "kernel/math/exact_sum.h"
 
 #include <cmath>
 #include <memory>
@@ -102,6 +103,11 @@ class MPSFormulation : protected Pointers {
   virtual void cauchy_stress(int i, double *sigma) const = 0;
   // the material deformation gradients the reference update takes (null: not kept)
   virtual const double *const *kept_deformation() const { return nullptr; }
+  // The energy the formulation stores in the reference about to be replaced and not in the
+  // material state (the hourglass penalty's: an update makes the current configuration its
+  // rest state), per owned atom, handed to fix mps/plastic as dissipated work and heat; returns
+  // this rank's sum.
+  virtual mps::ExactSum release_reference_energy() { return {}; }
   // per owned atom, 1: eroded by the last pass 1 (settings erode; empty: none)
   virtual const std::vector<char> &eroding() const { return no_erosion; }
   virtual double memory_usage() const = 0;

@@ -7,6 +7,7 @@
 #include "fix_mps_reference.h"
 #include "mps_bodies.h"
 #include "mps_collective.h"
+#include "mps_exact_sum.h"
 #include "mps_families.h"
 #include "mps_formulation.h"
 #include "mps_step_estimator.h"
@@ -24,6 +25,7 @@
 #include <cmath>
 #include <cstring>
 #include <utility>
+#include <vector>
 
 using namespace LAMMPS_NS;
 
@@ -50,6 +52,9 @@ bool MPSReferenceUpdate::due(double distortion2) const
 void MPSReferenceUpdate::apply(const double *const *defgrad, MPSFormulation &formulation)
 {
   warn_reach(defgrad);
+  // what the old reference held beyond the material state goes to the material as work
+  mps::ExactSum released = formulation.release_reference_energy();
+  released_energy += mps_exact_sum(world, released);
   for (int i = 0; i < atom->nlocal; i++)
     if (!families->empty(i)) memcpy(ref->fref[i], defgrad[i], 9 * sizeof(double));
   const double *unbonded = families->flag_unbonded();
@@ -154,24 +159,52 @@ void MPSReferenceUpdate::grow_reach_with_stretch()
 
 // Compressed particles now sit closer than l0 in the reference: the log names the nearest
 // partners and the step they allow, d_min / (c + v) (the run's step check warns when dt
-// exceeds the estimate, which follows the compression through fref)
+// exceeds the estimate, which follows the compression through fref), and the particle that sets
+// that step (the lowest ID among equals): its nearest partner, the smallest and largest
+// principal stretch of its reference from the initial configuration, and its speed.
 void MPSReferenceUpdate::log_update()
 {
   const int *type = atom->type;
   double local[2] = {INFINITY, INFINITY}, all[2]; // nearest partner / l0, estimate
+  std::vector<double> estimate(atom->nlocal, INFINITY);
   for (int i = 0; i < atom->nlocal; i++) {
     const double d = families->nearest_partner(i);
     if (d == INFINITY) continue;
+    estimate[i] = estimator->step_scale() * d / estimator->signal_speed(atom->v[i], type[i]);
     local[0] = MIN(local[0], d / cfg.type_spacing[type[i]]);
-    local[1] =
-        MIN(local[1], estimator->step_scale() * d / estimator->signal_speed(atom->v[i], type[i]));
+    local[1] = MIN(local[1], estimate[i]);
   }
   MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_MIN, world);
-  if (comm->me == 0)
-    utils::logmesg(lmp,
-                   "pair mps/elastoplastic: reference update {} at step {}: nearest partners "
-                   "{:.4g} l0 apart, stable dt estimate {:.6g}\n",
-                   updates, update->ntimestep, all[0], all[1]);
+  tagint offer = 0;
+  int setter = -1;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (estimate[i] == all[1] && (offer == 0 || atom->tag[i] < offer)) {
+      offer = atom->tag[i];
+      setter = i;
+    }
+  const MPSLowest lowest = mps_lowest_tag(lmp, offer);
+  double what[4] = {0.0, 0.0, 0.0, 0.0}; // nearest / l0, smallest and largest stretch, speed
+  if (lowest.tag != 0 && comm->me == lowest.rank) {
+    const double *F = ref->fref[setter];
+    mps::Mat<3> M;
+    for (int k = 0; k < 9; k++) M.a[k / 3][k % 3] = F[k];
+    const double c_min = mps::smallest_eigenvalue(mps::right_cauchy_green(M));
+    const double *v = atom->v[setter];
+    what[0] = families->nearest_partner(setter) / cfg.type_spacing[type[setter]];
+    what[1] = std::sqrt(c_min > 0.0 ? c_min : 0.0);
+    what[2] = mps::largest_stretch(F);
+    what[3] = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  }
+  if (lowest.tag != 0) MPI_Bcast(what, 4, MPI_DOUBLE, lowest.rank, world);
+  if (comm->me != 0) return;
+  std::string mesg = fmt::format("pair mps/elastoplastic: reference update {} at step {}: nearest "
+                                 "partners {:.4g} l0 apart, stable dt estimate {:.6g}",
+                                 updates, update->ntimestep, all[0], all[1]);
+  if (lowest.tag != 0)
+    mesg += fmt::format(", set by atom {} (nearest partner {:.4g} l0, principal stretches of its "
+                        "reference {:.4g} to {:.4g}, speed {:.4g})",
+                        lowest.tag, what[0], what[1], what[2], what[3]);
+  utils::logmesg(lmp, mesg + "\n");
 }
 
 // At a reference update (defgrad: the material deformation gradients the reference takes), a

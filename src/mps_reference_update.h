@@ -47,6 +47,9 @@ class MPSReferenceUpdate : protected Pointers {
   // move it: defgrad holds each owned particle's material deformation gradient (3x3 row-major)
   void apply(const double *const *defgrad, MPSFormulation &formulation);
   bigint count() const { return updates; } // since the pair style was defined
+  // the energy the updates released from the replaced references (hourglass penalty), summed
+  // over the ranks, since the pair style was defined
+  double released() const { return released_energy; }
 
  private:
   Config cfg{};
@@ -55,6 +58,7 @@ class MPSReferenceUpdate : protected Pointers {
   const MPSStepEstimator *estimator = nullptr;
   bool warned = false; // the stretch warning spoke in this run
   bigint updates = 0;
+  double released_energy = 0.0;
 
   void warn_reach(const double *const *defgrad);
   void material_families(const double *unbonded, std::vector<int> &offsets,

@@ -22,6 +22,7 @@ struct MPSStepStatus {
   double coincident = 0.0;     // the contact of the last evaluation found coincident particles
   double step_exceeded = 0.0;  // the time step exceeds a particle's running estimate
   double minus_dt = -INFINITY; // minus the running step estimate (when it was due)
+  double wells = 0.0;          // the contact of the last evaluation bonded or unbonded pairs
 
   void reduce(MPI_Comm world)
   {
@@ -29,9 +30,9 @@ struct MPSStepStatus {
   }
 
  private:
-  static constexpr int FIELDS = 7;
+  static constexpr int FIELDS = 8;
 };
-static_assert(sizeof(MPSStepStatus) == 7 * sizeof(double), "MPSStepStatus: doubles only");
+static_assert(sizeof(MPSStepStatus) == 8 * sizeof(double), "MPSStepStatus: doubles only");
 
 } // namespace LAMMPS_NS
 

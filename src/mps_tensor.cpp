@@ -344,6 +344,53 @@ void MPSTensor::force_pass(const MPSPass &pass)
   }
 }
 
+// At a reference update: each particle's hourglass energy k_i/2 sum_j w |x_ij - F_i X_ij|^2 over
+// the families about to be replaced (the new reference is the current configuration, where it
+// is zero), given to fix mps/plastic as dissipated work and heat. Without it the energy left
+// the run at every update (the plane-strain Taylor strip: 5 % of the impact energy in 14
+// updates; doc/validation.md).
+mps::ExactSum MPSTensor::release_reference_energy()
+{
+  mps::ExactSum sum;
+  const bool periodic = model.families->periodic();
+  const int dim = domain->dimension;
+  mps_dispatch(
+      [&](auto p, auto a) {
+        constexpr bool P = decltype(p)::value, A = decltype(a)::value;
+        if (dim == 2)
+          sum = release_pass<2, P, A>();
+        else if constexpr (!A)
+          sum = release_pass<3, P, false>();
+      },
+      periodic, model.families->axis());
+  return sum;
+}
+
+template <int D, bool PERIODIC, bool AXIS> mps::ExactSum MPSTensor::release_pass()
+{
+  mps::ExactSum sum;
+  const auto &fam = *model.families;
+  const auto view = fam.view();
+  const auto pos = fam.positions<PERIODIC, AXIS>();
+  const double *volume = fam.volume();
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (fam.empty(i) || hg_stiffness[i] == 0.0) continue;
+    double sum_wx2;
+    const Mat<D> G = mps::tensor_gather<D, true>(view, pos, i, sum_wx2);
+    Mat<D> A, K = Mat<D>::zero();
+    for (int a = 0; a < D; a++)
+      for (int b = 0; b < D; b++) A.a[a][b] = shape_inv[i][3 * a + b];
+    mps::invert(A, K);
+    const double e = mps::hourglass_energy<D>(G * A, K, sum_wx2, hg_stiffness[i]);
+    if (e <= 0.0) continue;
+    sum += e;
+    if (model.plastic)
+      model.plastic->absorb_work(i, e, (*model.laws)[model.type_material[atom->type[i]]],
+                                 volume[i]);
+  }
+  return sum;
+}
+
 void MPSTensor::deformation_gradient(int i, double *F) const
 {
   if (!defgrad)

@@ -29,6 +29,7 @@ class MPSTensor : public MPSFormulation {
   void cauchy_stress(int i, double *sigma) const override;
   const double *const *kept_deformation() const override { return defgrad; }
   const std::vector<char> &eroding() const override { return eroded; }
+  mps::ExactSum release_reference_energy() override;
   double memory_usage() const override;
 
  private:
@@ -52,6 +53,7 @@ class MPSTensor : public MPSFormulation {
   // the largest |F_ab - delta_ab|^2 of the pass
   mps::Mat<3> material_gradient(int i, const mps::Mat<3> &F, double &max_distortion2) const;
   template <int D> void report_inverted(int i, const mps::Mat<D> &F, MPSPassReport &r) const;
+  template <int D, bool PERIODIC, bool AXIS> mps::ExactSum release_pass();
 };
 
 } // namespace LAMMPS_NS

@@ -8,6 +8,7 @@
 #include "fix_mps_reference.h"
 #include "mps_axis.h"
 #include "mps_collective.h"
+#include "mps_exact_sum.h"
 #include "mps_contact.h"
 #include "mps_families.h"
 #include "mps_formulation.h"
@@ -45,8 +46,10 @@ PairMPSElastoplastic::PairMPSElastoplastic(LAMMPS *lmp)
   restartinfo = 0;
   // compute pair mps/elastoplastic: [1] touching contact pairs, [2] bonded contact pairs,
   // [3] detached particles (no bond left: fragments or failed particles), [4] reference updates,
-  // [5] bodies in free flight (not computed: free_flight skip), [6] particles eroded (erode)
-  nextra = 6;
+  // [5] bodies in free flight (not computed: free_flight skip), [6] particles eroded (erode),
+  // [7] the hourglass energy the reference updates released to the plastic work, [8] the
+  // cohesive wells of the pairs that bonded (less those that unbonded)
+  nextra = 8;
   pvector = new double[nextra];
   for (int k = 0; k < nextra; k++) pvector[k] = 0.0;
   one_coeff = 0;
@@ -421,17 +424,17 @@ double PairMPSElastoplastic::init_one(int i, int j)
   // Same-body pairs interact through families, not the perpetual neighbour list.
   if (!body_map->may_differ(i, j)) return 0.0;
   const auto &mat = materials->materials;
-  // the instability criterion reads the Johnson-Cook adiabatic tangent: it needs that law
+  // the instability criterion reads the adiabatic tangent: it needs a law that softens with T
   if (contact_model->needs_thermal_softening(i, j))
     for (int t : {i, j}) {
       const auto &law = materials->laws[type_material[t]];
       if (!law.thermal_softening())
         error->all(FLERR,
                    "pair_coeff {} {} contact adhesion instability: material {} (file {}, line {}) "
-                   "of type {} needs a hardening law that softens with the temperature "
-                   "(johnson_cook), and fix mps/plastic; the strain or temperature criteria work "
-                   "with any law",
-                   i, j, law.data.name, law.data.file, law.data.line, t);
+                   "of type {} needs a hardening law that softens with the temperature ({}), "
+                   "and fix mps/plastic; the strain or temperature criteria work with any law",
+                   i, j, law.data.name, law.data.file, law.data.line, t,
+                   mps::Hardening::softening_choices());
     }
   return contact_model->resolve(i, j, mat[type_material[i]], mat[type_material[j]], type_spacing[i],
                                 type_spacing[j], domain->dimension);
@@ -495,6 +498,8 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
   pvector[3] = comm->me == 0 ? static_cast<double>(reference->count()) : 0.0; // summed over ranks
   pvector[4] = comm->me == 0 ? static_cast<double>(flight->sleeping_bodies()) : 0.0;
   pvector[5] = comm->me == 0 ? static_cast<double>(neroded) : 0.0;
+  pvector[6] = comm->me == 0 ? reference->released() : 0.0;
+  pvector[7] = comm->me == 0 ? wells_total : 0.0;
   for (int i = 0; i < atom->nlocal; i++)
     if (families->empty(i)) pvector[2] += 1.0;
   if (have_contact) contact_forces(eflag_either != 0, vflag_either != 0);
@@ -539,6 +544,7 @@ void PairMPSElastoplastic::internal_forces(int eflag, int vflag)
     if (status.inverted > 0.0) mps_collective_error(lmp, report.bad, report.message);
     if (status.coincident > 0.0) raise_coincident();
     if (status.step_exceeded > 0.0) estimator.warn_step();
+    if (status.wells > 0.0) reduce_wells();
     if (attempt > 0 || estimator.measuring() || !reference->due(status.distortion2)) break;
     reference->apply(form->kept_deformation(), *form);
     // the repeated pass tallies the particles' energies again
@@ -558,6 +564,7 @@ MPSStepStatus PairMPSElastoplastic::reduce_status(const MPSPassReport &report)
   status.eroding = report.eroded;
   status.inverted = report.bad > 0 ? 1.0 : 0.0;
   status.coincident = coincident_tag > 0 ? 1.0 : 0.0;
+  status.wells = wells_pending ? 1.0 : 0.0;
   status.step_exceeded = estimator.step_exceeded(report.dt) ? 1.0 : 0.0;
   if (estimator.due()) status.minus_dt = -report.dt;
   if (plastic && plastic->failure_strain > 0.0)
@@ -595,27 +602,51 @@ void PairMPSElastoplastic::raise_coincident()
 void PairMPSElastoplastic::contact_forces(bool ev, bool vir)
 {
   // the bonding criteria of adhesion read the plastic state of both ends
-  if (contact_model->adhesion)
+  // and the committed state of the step before: whether a pair was bonded then
+  if (contact_model->adhesion) {
     forward({"interface plastic state", plastic->trial, nullptr, contact_model->criterion_first(),
              contact_model->criterion_count()});
+    forward({"interface committed plastic state", plastic->state, nullptr,
+             contact_model->criterion_first(), contact_model->criterion_count()});
+  }
   const MPSTally t{eflag_global, eflag_atom, vflag_global, vflag_atom,
                    &eng_vdwl,    eatom,      virial,       vatom};
   MPSContact::Counts counts;
   const double *const *state = contact_model->adhesion ? plastic->trial : nullptr;
+  const double *const *committed = contact_model->adhesion ? plastic->state : nullptr;
   const int dim = domain->dimension;
   mps_dispatch(
       [&](auto e, auto v) {
         constexpr bool E = decltype(e)::value, V = decltype(v)::value;
         coincident_tag =
-            dim == 2 ? contact_model->compute<2, E, V>(state, t, counts, coincident_message)
-                     : contact_model->compute<3, E, V>(state, t, counts, coincident_message);
+            dim == 2
+                ? contact_model->compute<2, E, V>(state, committed, t, counts, coincident_message)
+                : contact_model->compute<3, E, V>(state, committed, t, counts, coincident_message);
       },
       ev, vir);
   pvector[0] = counts.touching;
   pvector[1] = counts.bonded;
+  // a setup evaluates the last step again (its plastic state is not committed yet): it sees the
+  // same pairs bond, which replace that step's wells instead of adding to them
+  if (update->ntimestep != wells_step) {
+    wells_before += wells_last;
+    wells_step = update->ntimestep;
+  }
+  wells_last = counts.wells;
+  if (wells_last.value() != 0.0) wells_pending = true;
   // a pair without a direction got no force: at a setup the deck is wrong, so stop now; during a
   // run the next status reduction (or the end of the run) raises it
   if (update->setupflag) raise_coincident();
+}
+
+// The wells summed over the ranks (exactly: the same bits on any number of ranks), at the
+// evaluation after one in which some pair bonded or unbonded.
+void PairMPSElastoplastic::reduce_wells()
+{
+  mps::ExactSum mine = wells_before;
+  mine += wells_last;
+  wells_total = mps_exact_sum(world, mine);
+  wells_pending = false;
 }
 
 // What the step factor was measured for: the pair_style arguments, and each type's material and

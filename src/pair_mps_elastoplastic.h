@@ -19,6 +19,8 @@ PairStyle(mps/elastoplastic,PairMPSElastoplastic);
 #include "mps_step_estimator.h"
 #include "mps_step_status.h"
 
+#include "kernel/math/exact_sum.h"
+
 #include "kernel/material/elastic.h"
 #include "kernel/material/material_file.h"
 #include "kernel/discretisation/weight.h"
@@ -118,6 +120,13 @@ class PairMPSElastoplastic : public Pair, public MPSForwarder {
   // coincident particles of different bodies that the last contact evaluation found (raised at
   // the next status reduction, or when the run ends)
   tagint coincident_tag = 0;
+  // the cohesive wells of bonding pairs (compute pair [8]): this rank's, of the evaluations
+  // before the last timestep and of the last timestep's (replaced when a setup evaluates that
+  // step again), and the global total, reduced at the evaluation after a change
+  mps::ExactSum wells_before, wells_last;
+  bigint wells_step = -1;
+  bool wells_pending = false;
+  double wells_total = 0.0;
   std::string coincident_message;
 
   int *type_material = nullptr; // index into the materials, -1 if unset
@@ -142,6 +151,7 @@ class PairMPSElastoplastic : public Pair, public MPSForwarder {
   void erode(MPSPassReport &report, MPSStepStatus &status, MPSPass &pass, int eflag, int vflag);
   void raise_coincident();
   void contact_forces(bool eflag, bool vflag);
+  void reduce_wells();
   void build_families();
 };
 

@@ -22,7 +22,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 case='' lo=100 hi=1000 tol=25 jobs=2 three=no axi=no
-lmp=${LMP:-$(sed -n 's/^LAMMPS_EXECUTABLE:FILEPATH=//p' "$here/build/CMakeCache.txt" 2>/dev/null)}
+lmp=${LMP:-$(sed -n 's/^LAMMPS_EXECUTABLE:FILEPATH=//p' "$here/build/CMakeCache.txt" 2>/dev/null || true)}
 plugin=$here/build/mpsplugin.so
 extra=()
 while [ $# -gt 0 ]; do

@@ -223,6 +223,26 @@ mps_add_deck_test(NAME validation.taylor_axi.bilinear.nr8 DECK ${taylor}/in.tayl
                   VARS "case=bilinear;nr=8;tol_L=1.5;tol_R=8" CHECK_LOG "MPS CHECK PASS taylor_axi"
                   LABELS validation plastic)
 
+# The energy balance of the updated reference: (kinetic + potential + plastic work) / initial
+# kinetic energy at the end of the run (the decks print it). An update makes the current
+# configuration the hourglass penalty's rest state; its energy over the replaced families is
+# given to fix mps/plastic as plastic work and heat. Before, it left the run: the strip at
+# nr 8 closed at 0.9505 (14 updates), the 316 m/s copper bar at nr 4 at 0.9146; now 1.0006 and
+# 1.0017. Bounds: within 0.5 % of the impact energy, and the released energy is reported.
+mps_add_deck_test(NAME validation.energy.strip.nr8 DECK ${taylor}/in.strip NP 2 VARS "nr=8"
+                  CHECK_LOG "released by reference updates [1-9][0-9.]*\\); balance (0\\.99[5-9]|1\\.00[0-4])"
+                  LABELS validation plastic)
+mps_add_deck_test(NAME validation.energy.taylor_fast316.nr4 DECK ${taylor}/in.taylor NP 2
+                  VARS "case=fast;speed=316;nr=4"
+                  CHECK_LOG "released by reference updates [1-9][0-9.]*\\); balance (0\\.99[5-9]|1\\.00[0-4])"
+                  LABELS validation plastic)
+# The paper's 2D Ti/Ti scene at 600 m/s on its defaults: the particle adheres, and with the
+# cohesive wells of the pairs that bond (compute pair [8]) the balance closes at 1.0020; without
+# the wells 0.9912, without the released hourglass energy 0.827. Bound 0.5 %.
+mps_add_deck_test(NAME validation.energy.coldspray.ti_ti_600 DECK ${coldspray}/in.coldspray NP 2
+                  CHECK_LOG "wells of the pairs that bonded [1-9][0-9.]*; balance (0\\.99[5-9]|1\\.00[0-4])"
+                  LABELS validation plastic coldspray)
+
 # Plane-strain Taylor strip (examples/taylor/in.strip), the deck's defaults (updated reference,
 # update 0.3, hourglass 0.2, fix mps/dt 0.5; the same with the fixed 0.08 l0/c_P): before the families' reach followed the stretch
 # (18 Dec 2026) a particle inverted at 61 us (nr 4) and 28 us (nr 8); now the strip runs to 80 us

@@ -68,6 +68,23 @@ TEST(ExactSum, PartialSumsAddUpToTheSameBits)
   }
 }
 
+// A running total made of earlier sums (operator+= of a sum) has the bits of the whole.
+TEST(ExactSum, AddingSumsKeepsTheBits)
+{
+  const auto v = spread(4000, 5);
+  const double whole = exact(v);
+  mps::ExactSum total, part;
+  for (size_t i = 0; i < v.size(); i++) {
+    part.add(v[i]);
+    if (i % 97 == 96) {
+      total += part;
+      part.clear();
+    }
+  }
+  total += part;
+  EXPECT_EQ(total.value(), whole);
+}
+
 TEST(ExactSum, ExactWhereDoublesRound)
 {
   EXPECT_EQ(exact({1e16, 1.0, -1e16}), 1.0);

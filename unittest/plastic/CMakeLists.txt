@@ -115,7 +115,10 @@ endforeach()
 # pulled-back distances instead of their mean (which dropped real neighbours in the plane-strain
 # strip, doc/validation.md 6.3). Against the old references the velocities move by up to 0.8 m/s
 # of the 50 m/s impact (2D) and 4 m/s (3D, at single particles), the plastic strain by 2e-4 of
-# 0.097.
+# 0.097. They were made again, with the same command, when an update began to hand the
+# hourglass energy of the replaced reference to fix mps/plastic as plastic work and heat (it
+# used to leave the run): the temperatures rise by up to 0.5 K (2D) and 0.7 K (3D) of about
+# 300 K, the velocities move by up to 3 mm/s of the 50 m/s impact, the plastic strain by 1e-5.
 foreach(dim 2 3)
   plastic_tolerance(${dim} tol)
   set(ref reference/plastic.${dim}.tensor_update.dump)

@@ -6,6 +6,8 @@
 #include "input.h"
 #include "variable.h"
 
+#include <cmath>
+
 using namespace mpstest;
 
 namespace {
@@ -172,4 +174,31 @@ TEST_F(MPSHeatBonding, TemperatureVariable)
   commands({"variable dT atom abs(f_plast[2]-v_T2)", "compute dT all reduce max v_dT",
             "thermo_style custom step c_dT", "run 0"});
   EXPECT_EQ(lmp->input->variable->compute_equal("c_dT"), 0.0);
+}
+
+// A pair that bonds takes the cohesive well -F R / 2 into the potential energy at once, with no
+// force: compute pair mps/elastoplastic [8] counts those wells, so kinetic + potential + plastic
+// work + [8] keeps the initial kinetic energy. The left body (3 x 6 copper particles of 1 mm)
+// strikes the right one at 40 m/s; its contact particles flow, pass the bonding strain 1e-6 and
+// bond. Without [8] the balance is short by the wells (a few per mille of the impact energy);
+// the bound is the time integration's.
+TEST_F(MPSHeatBonding, WellsOfBondingPairsKeepTheBalance)
+{
+  two_bodies(copper());
+  const double c_p = std::sqrt(E_CU * (1 - NU_CU) / ((1 + NU_CU) * (1 - 2 * NU_CU)) / RHO_CU);
+  commands({"pair_coeff 1 2 contact adhesion tensile strain 1e-6", "fix plast all mps/plastic",
+            "compute cp all pair mps/elastoplastic", "group left type 1",
+            "velocity left set 40 0 0 units box", "fix nve all nve",
+            "timestep " + num(0.05 * L0 / c_p), "thermo_modify norm no",
+            "variable balance equal ke+pe+f_plast+c_cp[8]", "run 0"});
+  const double e0 = evaluate("ke");
+  ASSERT_EQ(evaluate("c_cp[2]"), 0.0);
+  command("run 300");
+  const double bonded = evaluate("c_cp[2]"), wells = evaluate("c_cp[8]");
+  const double with = evaluate("v_balance"), without = with - wells;
+  ASSERT_GT(bonded, 0.0);
+  ASSERT_GT(evaluate("f_plast"), 0.0);
+  EXPECT_GT(wells, 1e-3 * e0);
+  EXPECT_NEAR(with, e0, 2e-4 * e0);
+  EXPECT_GT(std::fabs(without - e0), 5 * std::fabs(with - e0));
 }

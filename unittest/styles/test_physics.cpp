@@ -552,6 +552,41 @@ TEST_F(MPSReferenceUpdate, EnergyIsTalliedOnce)
   EXPECT_LT(max_abs_difference(f[1], f[0]), 1e-9 * max_norm(f[0]));
 }
 
+// An update makes the current configuration the hourglass penalty's rest state: the penalty's
+// energy over the replaced families leaves the potential energy and is handed to fix
+// mps/plastic as dissipated work (compute pair [7] counts it). A block stretched by 1e-4 with
+// one interior particle moved by 2e-4 l0 (elastic; non-affine, so the penalty holds
+// energy) is evaluated with and without an update: the potential energy falls by the released
+// energy and the plastic work rises by it (without the release, the plastic work stayed at 0
+// and the energy was lost).
+TEST_F(MPSReferenceUpdate, HourglassEnergyOfTheOldReferenceBecomesPlasticWork)
+{
+  double pe[2], work[2], released[2], updates[2];
+  for (int pass = 0; pass < 2; pass++) {
+    open();
+    load_plugin();
+    make_2d_block(12, 8);
+    set_pair(pass == 0 ? "tensor plane_strain" : "tensor plane_strain update 5e-5");
+    commands({"fix plast all mps/plastic", "compute cp all pair mps/elastoplastic",
+              "thermo_style custom step pe f_plast c_cp[4] c_cp[7]", "run 0"});
+    map_positions({Vec3{1.0001, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}});
+    commands({"group one id 46",
+              "displace_atoms one move " + num(2e-4 * L0) + " " + num(1e-4 * L0) + " 0 units box",
+              "run 0"});
+    pe[pass] = evaluate("pe");
+    work[pass] = evaluate("f_plast");
+    released[pass] = evaluate("c_cp[7]");
+    updates[pass] = evaluate("c_cp[4]");
+  }
+  EXPECT_EQ(updates[0], 0.0);
+  EXPECT_EQ(updates[1], 1.0);
+  EXPECT_EQ(released[0], 0.0);
+  EXPECT_EQ(work[0], 0.0); // elastic
+  ASSERT_GT(released[1], 1e-3 * pe[0]);
+  EXPECT_NEAR(pe[0] - pe[1], released[1], 1e-6 * released[1]);
+  EXPECT_NEAR(work[1] - work[0], released[1], 1e-9 * released[1]);
+}
+
 // The reach the families grew to is kept in the restart file: a block stretched twice along
 // 22.5 degrees has its reference moved (the reach grows from 1.5 to 3.25 re, applied at the
 // setup of the next run), then runs with violent thermal velocities (about 1 km/s) that update

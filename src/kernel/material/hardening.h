@@ -50,6 +50,14 @@ template <class... Laws> struct HardeningTable : ModelTable<Laws...> {
       if (n == name) return true;
     return false;
   }
+  // the keywords of the laws that soften with the temperature ("a or b", for error messages)
+  static std::string softening_choices()
+  {
+    std::string s;
+    (..., (Laws::thermal_softening ? void(s += (s.empty() ? "" : " or ") + std::string(Laws::name))
+                                   : void()));
+    return s;
+  }
   // the law called name from the material's data (the caller checked that it gives them)
   static Law make(const std::string &name, const Data &d, const MaterialConstants &c)
   {

@@ -47,6 +47,14 @@ class ExactSum {
     add(x);
     return *this;
   }
+  // another sum's addends, exactly (both normalised first, so no digit overflows)
+  ExactSum &operator+=(ExactSum other)
+  {
+    normalise();
+    other.normalise();
+    for (int k = 0; k < WORDS; k++) word[k] += other.word[k];
+    return *this;
+  }
 
   // every digit but the last in [0, 2^32): the representation of a value is then unique
   void normalise()
