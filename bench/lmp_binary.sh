@@ -38,3 +38,28 @@ mpi_env() {
   if [ "$(id -u)" = 0 ]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1; fi
   export OMP_NUM_THREADS=1
 }
+
+# bench_setup "$@": the options of the table scripts (--lmp PATH, --plugin PATH, --only GROUP,
+# repeatable, --report, --help: the script's header comment), then, unless --report, the LAMMPS
+# binary, the plugin and the MPI environment. Sets LMP_BIN, PLUGIN, ONLY and REPORT.
+bench_setup() {
+  LMP_BIN=${LMP:-} PLUGIN=${MPS_PLUGIN:-} ONLY=() REPORT=0
+  while [ $# -gt 0 ]; do
+    case $1 in
+      --lmp) LMP_BIN=$2; shift 2 ;;
+      --plugin) PLUGIN=$2; shift 2 ;;
+      --only) ONLY+=("$2"); shift 2 ;;
+      --report) REPORT=1; shift ;;
+      -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
+      *) echo "$(basename "$(dirname "$0")")/$(basename "$0"): unknown option '$1' (see --help)" >&2
+         exit 2 ;;
+    esac
+  done
+  [ "$REPORT" = 1 ] && return 0
+  resolve_lmp
+  resolve_plugin
+  mpi_env
+}
+
+# want GROUP: GROUP was asked for with --only, or no --only was given
+want() { [ ${#ONLY[@]} -eq 0 ] || [[ " ${ONLY[*]} " == *" $1 "* ]]; }

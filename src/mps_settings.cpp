@@ -4,6 +4,8 @@
 
 #include "mps_settings.h"
 
+#include "mps_materials.h"
+
 #include "error.h"
 #include "lammps.h"
 #include "utils.h"
@@ -107,4 +109,21 @@ MPSSettings MPSSettings::parse(LAMMPS *lmp, int narg, char **arg)
   if (!s.tensor() && s.hourglass != DEFAULT_HOURGLASS)
     error->warning(FLERR, "pair_style mps/elastoplastic: hourglass has no effect with pairwise");
   return s;
+}
+
+uint64_t MPSSettings::key(const MPSMaterials &materials, const int *type_material,
+                          const double *type_spacing, int ntypes) const
+{
+  uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const void *data, size_t n) {
+    const auto *b = static_cast<const unsigned char *>(data);
+    for (size_t k = 0; k < n; k++) h = (h ^ b[k]) * 1099511628211ull;
+  };
+  mix(text.data(), text.size());
+  for (int t = 1; t <= ntypes; t++) {
+    const auto &name = materials.materials[type_material[t]].name;
+    mix(name.data(), name.size());
+    mix(&type_spacing[t], sizeof(double));
+  }
+  return h;
 }

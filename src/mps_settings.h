@@ -8,6 +8,7 @@
 #include "kernel/material/elastic.h"
 #include "kernel/discretisation/weight.h"
 
+#include <cstdint>
 #include <string>
 
 namespace LAMMPS_NS {
@@ -44,6 +45,11 @@ struct MPSSettings {
   // The settings of a pair_style command, from the defaults (a re-issued pair_style does not
   // inherit the previous one's keywords); errors name the keyword.
   static MPSSettings parse(LAMMPS *lmp, int narg, char **arg);
+  // What a measured step factor belongs to: these arguments and each type's material and
+  // spacing (FNV-1a, the same on every rank and build). type_material and type_spacing are
+  // indexed 1..ntypes.
+  uint64_t key(const class MPSMaterials &materials, const int *type_material,
+               const double *type_spacing, int ntypes) const;
   bool tensor() const { return form == Formulation::tensor; }
   const char *formulation_name() const { return tensor() ? "tensor" : "pairwise"; }
 };

@@ -8,7 +8,6 @@
 #include "fix_mps_reference.h"
 #include "mps_axis.h"
 #include "mps_collective.h"
-#include "mps_exact_sum.h"
 #include "mps_contact.h"
 #include "mps_families.h"
 #include "mps_formulation.h"
@@ -85,7 +84,7 @@ PairMPSElastoplastic::~PairMPSElastoplastic()
 void PairMPSElastoplastic::settings(int narg, char **arg)
 {
   // the linear limit is measured again at the next setup if these settings change it
-  // (settings_key)
+  // (MPSSettings::key)
   set = MPSSettings::parse(lmp, narg, arg);
 }
 
@@ -296,7 +295,7 @@ void PairMPSElastoplastic::init_style()
   }
   estimator.init(wave_speed, type_spacing);
   // the step factor measured for these settings and materials is kept (also in restart files)
-  const uint64_t key = settings_key();
+  const uint64_t key = set.key(*materials, type_material, type_spacing, atom->ntypes);
   if (!(estimator.measured() && key == step_key)) {
     if (fixref->step_factor >= 0.0 && fixref->step_key == key)
       estimator.adopt(fixref->step_factor);
@@ -499,7 +498,7 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
   pvector[4] = comm->me == 0 ? static_cast<double>(flight->sleeping_bodies()) : 0.0;
   pvector[5] = comm->me == 0 ? static_cast<double>(neroded) : 0.0;
   pvector[6] = comm->me == 0 ? reference->released() : 0.0;
-  pvector[7] = comm->me == 0 ? wells_total : 0.0;
+  pvector[7] = comm->me == 0 ? wells.total() : 0.0;
   for (int i = 0; i < atom->nlocal; i++)
     if (families->empty(i)) pvector[2] += 1.0;
   if (have_contact) contact_forces(eflag_either != 0, vflag_either != 0);
@@ -544,7 +543,7 @@ void PairMPSElastoplastic::internal_forces(int eflag, int vflag)
     if (status.inverted > 0.0) mps_collective_error(lmp, report.bad, report.message);
     if (status.coincident > 0.0) raise_coincident();
     if (status.step_exceeded > 0.0) estimator.warn_step();
-    if (status.wells > 0.0) reduce_wells();
+    if (status.wells > 0.0) wells.reduce(world);
     if (attempt > 0 || estimator.measuring() || !reference->due(status.distortion2)) break;
     reference->apply(form->kept_deformation(), *form);
     // the repeated pass tallies the particles' energies again
@@ -564,7 +563,7 @@ MPSStepStatus PairMPSElastoplastic::reduce_status(const MPSPassReport &report)
   status.eroding = report.eroded;
   status.inverted = report.bad > 0 ? 1.0 : 0.0;
   status.coincident = coincident_tag > 0 ? 1.0 : 0.0;
-  status.wells = wells_pending ? 1.0 : 0.0;
+  status.wells = wells.pending() ? 1.0 : 0.0;
   status.step_exceeded = estimator.step_exceeded(report.dt) ? 1.0 : 0.0;
   if (estimator.due()) status.minus_dt = -report.dt;
   if (plastic && plastic->failure_strain > 0.0)
@@ -626,45 +625,10 @@ void PairMPSElastoplastic::contact_forces(bool ev, bool vir)
       ev, vir);
   pvector[0] = counts.touching;
   pvector[1] = counts.bonded;
-  // a setup evaluates the last step again (its plastic state is not committed yet): it sees the
-  // same pairs bond, which replace that step's wells instead of adding to them
-  if (update->ntimestep != wells_step) {
-    wells_before += wells_last;
-    wells_step = update->ntimestep;
-  }
-  wells_last = counts.wells;
-  if (wells_last.value() != 0.0) wells_pending = true;
+  wells.record(update->ntimestep, counts.wells);
   // a pair without a direction got no force: at a setup the deck is wrong, so stop now; during a
   // run the next status reduction (or the end of the run) raises it
   if (update->setupflag) raise_coincident();
-}
-
-// The wells summed over the ranks (exactly: the same bits on any number of ranks), at the
-// evaluation after one in which some pair bonded or unbonded.
-void PairMPSElastoplastic::reduce_wells()
-{
-  mps::ExactSum mine = wells_before;
-  mine += wells_last;
-  wells_total = mps_exact_sum(world, mine);
-  wells_pending = false;
-}
-
-// What the step factor was measured for: the pair_style arguments, and each type's material and
-// spacing (FNV-1a, the same on every rank and build).
-uint64_t PairMPSElastoplastic::settings_key() const
-{
-  uint64_t h = 1469598103934665603ull;
-  auto mix = [&](const void *data, size_t n) {
-    const auto *b = static_cast<const unsigned char *>(data);
-    for (size_t k = 0; k < n; k++) h = (h ^ b[k]) * 1099511628211ull;
-  };
-  mix(set.text.data(), set.text.size());
-  for (int t = 1; t <= atom->ntypes; t++) {
-    const auto &name = materials->materials[type_material[t]].name;
-    mix(name.data(), name.size());
-    mix(&type_spacing[t], sizeof(double));
-  }
-  return h;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -14,12 +14,11 @@ PairStyle(mps/elastoplastic,PairMPSElastoplastic);
 #include "pair.h"
 
 #include "mps_bodies.h"
+#include "mps_bond_wells.h"
 #include "mps_channel.h"
 #include "mps_settings.h"
 #include "mps_step_estimator.h"
 #include "mps_step_status.h"
-
-#include "kernel/math/exact_sum.h"
 
 #include "kernel/material/elastic.h"
 #include "kernel/material/material_file.h"
@@ -120,13 +119,7 @@ class PairMPSElastoplastic : public Pair, public MPSForwarder {
   // coincident particles of different bodies that the last contact evaluation found (raised at
   // the next status reduction, or when the run ends)
   tagint coincident_tag = 0;
-  // the cohesive wells of bonding pairs (compute pair [8]): this rank's, of the evaluations
-  // before the last timestep and of the last timestep's (replaced when a setup evaluates that
-  // step again), and the global total, reduced at the evaluation after a change
-  mps::ExactSum wells_before, wells_last;
-  bigint wells_step = -1;
-  bool wells_pending = false;
-  double wells_total = 0.0;
+  MPSBondWells wells; // compute pair [8]
   std::string coincident_message;
 
   int *type_material = nullptr; // index into the materials, -1 if unset
@@ -145,13 +138,11 @@ class PairMPSElastoplastic : public Pair, public MPSForwarder {
   void check_particle_volumes();
   double initial_radius(int i) const;
   void print_laws();
-  uint64_t settings_key() const;
   void internal_forces(int eflag, int vflag);
   MPSStepStatus reduce_status(const MPSPassReport &report);
   void erode(MPSPassReport &report, MPSStepStatus &status, MPSPass &pass, int eflag, int vflag);
   void raise_coincident();
   void contact_forces(bool eflag, bool vflag);
-  void reduce_wells();
   void build_families();
 };
 

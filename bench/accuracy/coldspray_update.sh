@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The cold-spray decks on the total-Lagrangian and on the updated-reference path (issue 16,
-# item 5): examples/coldspray/in.coldspray (2D, the paper's scaled scenes) and in.coldspray3d
+# The cold-spray decks on the total-Lagrangian and on the updated-reference path:
+# examples/coldspray/in.coldspray (2D, the paper's scaled scenes) and in.coldspray3d
 # (3D, real size), each with -var update 0 (the decks' fixed step) and with -var update U
 # (default 0.3) -var adapt 0.5 (fix mps/dt), at two resolutions, side by side: outcome,
 # coefficient of restitution, flattening ratio, jet length, crater depth, the particle's and

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Resolution convergence of the large-deformation path (issue 16): the Taylor decks of
+# Resolution convergence of the large-deformation path: the Taylor decks of
 # examples/taylor on their defaults (updated reference, update 0.3, hourglass 0.2) at several
 # resolutions, each with the step set by fix mps/dt 0.5 (-var adapt 0.5) and, with --fixed, also
 # with the fixed 0.08 l0/c_P of the decks before. Cases:

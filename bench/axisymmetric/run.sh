@@ -24,22 +24,8 @@ HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 REPO=$(cd "$HERE/../.." && pwd)
 source "$REPO/bench/lmp_binary.sh"
 OUT=$HERE/out
-LMP_BIN=${LMP:-} PLUGIN=${MPS_PLUGIN:-} ONLY=() REPORT=0
-while [ $# -gt 0 ]; do
-  case $1 in
-    --lmp) LMP_BIN=$2; shift 2 ;;
-    --plugin) PLUGIN=$2; shift 2 ;;
-    --only) ONLY+=("$2"); shift 2 ;;
-    --report) REPORT=1; shift ;;
-    -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
-    *) echo "axisymmetric/run.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
-  esac
-done
-resolve_lmp
-resolve_plugin
-mpi_env
+bench_setup "$@"
 mkdir -p "$OUT/runs"
-want() { [ ${#ONLY[@]} -eq 0 ] || [[ " ${ONLY[*]} " == *" $1 "* ]]; }
 SPEEDS="400 500 600 700"
 
 one() { # NAME DIR DECK lmp-args...: one run, unless its log ends with the deck's result line

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Predicted bonding (issue 17): the critical velocities of the 3D real-size impact
+# Predicted bonding: the critical velocities of the 3D real-size impact
 # (examples/coldspray/in.coldspray3d) by tools/vcrit.sh, for the tables of doc/coldspray.md
 # ("Predicting bonding") and bench/bonding/results.md:
 #   pairs       Cu/Cu, Al/Al, Ni/Ni, Ti/Ti (JC), 316L/316L at 25 um, n = 8, criterion instability
@@ -24,22 +24,8 @@ HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 REPO=$(cd "$HERE/../.." && pwd)
 source "$REPO/bench/lmp_binary.sh"
 OUT=$HERE/out
-LMP_BIN=${LMP:-} PLUGIN=${MPS_PLUGIN:-} ONLY=() REPORT=0
-while [ $# -gt 0 ]; do
-  case $1 in
-    --lmp) LMP_BIN=$2; shift 2 ;;
-    --plugin) PLUGIN=$2; shift 2 ;;
-    --only) ONLY+=("$2"); shift 2 ;;
-    --report) REPORT=1; shift ;;
-    -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
-    *) echo "bonding/run.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
-  esac
-done
-resolve_lmp
-resolve_plugin
-mpi_env
+bench_setup "$@"
 mkdir -p "$OUT"
-want() { [ ${#ONLY[@]} -eq 0 ] || [[ " ${ONLY[*]} " == *" $1 "* ]]; }
 
 vc() { # NAME vcrit-args...: one bisection, unless its table is there
   local name=$1; shift

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Coating build-up (issue 18): examples/deposition/in.deposition, a stream of copper particles
+# Coating build-up: examples/deposition/in.deposition, a stream of copper particles
 # (d 20 um, diameters 16/20/24 um, 650 +- 100 m/s, one every 20 ns) onto a copper substrate.
 #   skip     a stream of 15 particles (n 6, footprint 5 d) with free_flight skip and compute, one
 #            rank each, side by side: wall time, pair time, the outcome of both
