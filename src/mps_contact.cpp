@@ -287,6 +287,8 @@ tagint MPSContact::compute(const double *const *interface_state,
       if (r < lw.distance) counts.touching += 0.5;
       const bool bonded_now = mps::bonded(lw, indicator);
       if (bonded_now) counts.bonded += 0.5;
+      // bonded or unbonded since the step before: the pair's cohesive energy appeared or went
+      // at once, with no force (compute pair [8] counts it, MPSBondWells)
       if (committed_state &&
           bonded_now != mps::bonded(lw, criterion_value(committed_state, lw, i, j))) {
         double well;
