@@ -213,9 +213,7 @@ MPSPassReport MPSTensor::particle_pass(const MPSPass &pass)
     const int itype = type[i];
     double sum_wx2;
     const Mat<D> G = mps::tensor_gather<D, EFLAG>(view, pos, i, sum_wx2);
-    Mat<D> A;
-    for (int a = 0; a < D; a++)
-      for (int b = 0; b < D; b++) A.a[a][b] = shape_inv[i][3 * a + b];
+    const Mat<D> A = inverse_shape<D>(i);
     const Mat<D> F = G * A;
 
     const auto &law = (*model.laws)[model.type_material[itype]];
@@ -296,12 +294,8 @@ MPSPassReport MPSTensor::particle_pass(const MPSPass &pass)
       memcpy(defgrad[i], &F3.a[0][0], 9 * sizeof(double));
     }
 
-    if constexpr (EFLAG) {
-      Mat<D> K = Mat<D>::zero();
-      mps::invert(A, K);
-      pass.tally.particle_energy(i, volume[i] * W +
-                                        mps::hourglass_energy<D>(F, K, sum_wx2, hg_stiffness[i]));
-    }
+    if constexpr (EFLAG)
+      pass.tally.particle_energy(i, volume[i] * W + hourglass_energy(i, A, F, sum_wx2));
   }
   report.dt = limit.dt;
   report.stretch = limit.stretch;
@@ -377,11 +371,8 @@ template <int D, bool PERIODIC, bool AXIS> mps::ExactSum MPSTensor::release_pass
     if (fam.empty(i) || hg_stiffness[i] == 0.0) continue;
     double sum_wx2;
     const Mat<D> G = mps::tensor_gather<D, true>(view, pos, i, sum_wx2);
-    Mat<D> A, K = Mat<D>::zero();
-    for (int a = 0; a < D; a++)
-      for (int b = 0; b < D; b++) A.a[a][b] = shape_inv[i][3 * a + b];
-    mps::invert(A, K);
-    const double e = mps::hourglass_energy<D>(G * A, K, sum_wx2, hg_stiffness[i]);
+    const Mat<D> A = inverse_shape<D>(i);
+    const double e = hourglass_energy(i, A, G * A, sum_wx2);
     if (e <= 0.0) continue;
     sum += e;
     if (model.plastic)
@@ -389,6 +380,23 @@ template <int D, bool PERIODIC, bool AXIS> mps::ExactSum MPSTensor::release_pass
                                  volume[i]);
   }
   return sum;
+}
+
+template <int D> mps::Mat<D> MPSTensor::inverse_shape(int i) const
+{
+  Mat<D> A;
+  for (int a = 0; a < D; a++)
+    for (int b = 0; b < D; b++) A.a[a][b] = shape_inv[i][3 * a + b];
+  return A;
+}
+
+// particle i's hourglass energy at F = G A (sum_wx2: its sum of w |x_ij|^2)
+template <int D>
+double MPSTensor::hourglass_energy(int i, const Mat<D> &A, const Mat<D> &F, double sum_wx2) const
+{
+  Mat<D> K = Mat<D>::zero();
+  mps::invert(A, K);
+  return mps::hourglass_energy<D>(F, K, sum_wx2, hg_stiffness[i]);
 }
 
 void MPSTensor::deformation_gradient(int i, double *F) const

@@ -54,6 +54,10 @@ class MPSTensor : public MPSFormulation {
   mps::Mat<3> material_gradient(int i, const mps::Mat<3> &F, double &max_distortion2) const;
   template <int D> void report_inverted(int i, const mps::Mat<D> &F, MPSPassReport &r) const;
   template <int D, bool PERIODIC, bool AXIS> mps::ExactSum release_pass();
+  // the inverse shape tensor of particle i, and its hourglass energy at F
+  template <int D> mps::Mat<D> inverse_shape(int i) const;
+  template <int D>
+  double hourglass_energy(int i, const mps::Mat<D> &A, const mps::Mat<D> &F, double sum_wx2) const;
 };
 
 } // namespace LAMMPS_NS
