@@ -17,6 +17,11 @@
 #     recalled, to a cold-worked sheet at low rates (no Hopkinson bar): A 148 MPa is above the
 #     yield of every 1100 temper softer than H18 [1], so the set over-states the flow stress of
 #     annealed powder at small strain. The material is named for the alloy of that fit, Al_1100.
+# [F] CRC Handbook of Chemistry and Physics, enthalpy of fusion of the elements (as recalled):
+#     Al 10.71 kJ/mol (pure Al; the alloy's is not known here).
+# [V] Assael et al., 'Reference data for the density and viscosity of liquid aluminum and liquid
+#     iron', J. Phys. Chem. Ref. Data 35 (2006) 285 (title page read in the stored public pages; the
+#     correlation as recalled): log10(eta / mPa s) = -0.7324 + 803.49 / T, at T_m.
 material Al_1100
   density               2710     # [1]
   youngs_modulus        69e9     # [1]
@@ -24,6 +29,8 @@ material Al_1100
   specific_heat         904      # [1]
   thermal_conductivity  222      # [1] 1100-O
   melting_temperature   916      # [1] solidus of 1100; the T_m of the JC set as quoted in [2]
+  latent_heat_fusion    397e3    # [F] 10.71 kJ/mol / 26.982 g/mol, pure Al
+  melt_viscosity        0.0014   # [V] Pa s
   reference_temperature 293      # [2] (Gupta et al. and the cold-spray copies: 293 K)
   tensile_strength      90e6     # [1] UTS, 1100-O typical (annealed, as copper.mps)
   taylor_quinney        0.9      # common choice for metals (Taylor & Quinney 1934)

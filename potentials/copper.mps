@@ -3,12 +3,19 @@
 # (rho 8940-8960 kg/m3, E 117-124 GPa, nu 0.34, annealed yield ~75 MPa, UTS ~220 MPa,
 # c_p 385 J/(kg K), T_m 1356 K); [2] Johnson & Cook (1983), OFHC copper: A 90 MPa, B 292 MPa,
 # n 0.31, C 0.025, m 1.09, T_m 1356 K, T_ref 298 K, rate0 1/s.
+# [F] CRC Handbook of Chemistry and Physics, enthalpy of fusion of the elements (as recalled):
+#     Cu 13.26 kJ/mol.
+# [V] 'Reliable data for high-temperature viscosity and surface tension: results from a European
+#     project' (2001; its abstract read in the stored public pages): liquid Cu,
+#     log10(eta / mPa s) = -0.2791 + 1245.5 / T, at T_m.
 material Cu_OFHC
   density               8960     # [1]
   youngs_modulus        124e9    # [1]
   poisson_ratio         0.34     # [1]
   specific_heat         385      # [1]
   melting_temperature   1356     # [1], [2]
+  latent_heat_fusion    209e3    # [F] 13.26 kJ/mol / 63.546 g/mol, pure Cu
+  melt_viscosity        0.00436  # [V] Pa s
   reference_temperature 298      # [2]
   tensile_strength      220e6    # [1] UTS
   taylor_quinney        0.9      # common choice for metals (Taylor & Quinney 1934)

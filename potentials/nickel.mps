@@ -13,6 +13,11 @@
 #     Hopkinson-bar tests at elevated temperature. The numbers agree with the set given to this
 #     project and with the reading guide; the table itself could not be read in the stored
 #     public material (only the paper's abstract, which lists Nickel 200 among its metals).
+# [F] CRC Handbook of Chemistry and Physics, enthalpy of fusion of the elements (as recalled):
+#     Ni 17.48 kJ/mol.
+# [V] 'Reliable data for high-temperature viscosity and surface tension: results from a European
+#     project' (2001; its abstract read in the stored public pages): liquid Ni,
+#     log10(eta / mPa s) = -0.5038 + 2029 / T, at T_m.
 material Ni_200
   density               8890     # [1]
   youngs_modulus        204e9    # [1]
@@ -20,6 +25,8 @@ material Ni_200
   specific_heat         456      # [1] ([2]: 446)
   thermal_conductivity  70.2     # [1] Nickel 200 at 21 C
   melting_temperature   1726     # [2] (the T_m of the fit; [1]: 1708-1719 K for Nickel 200)
+  latent_heat_fusion    298e3    # [F] 17.48 kJ/mol / 58.693 g/mol, pure Ni
+  melt_viscosity        0.0047   # [V] Pa s
   reference_temperature 298      # [2] room temperature, 298 K as in copper.mps
   tensile_strength      462e6    # [1] UTS, annealed, typical
   taylor_quinney        0.9      # common choice for metals (Taylor & Quinney 1934)

@@ -21,6 +21,11 @@
 #     compression (forming). This one is the only one known here that uses Hopkinson-bar data,
 #     i.e. rates of 1e3-1e4 1/s; it remains a machining-oriented fit, weak for impact. Note that
 #     m 0.517 < 1 gives a steep thermal softening just above T_ref.
+# [F] CRC Handbook of Chemistry and Physics, enthalpy of fusion of the elements (as recalled):
+#     Fe 13.81 kJ/mol, pure iron's value used for the alloy.
+# [V] 'Reliable data for high-temperature viscosity and surface tension: results from a European
+#     project' (2001; its abstract read in the stored public pages): liquid Fe,
+#     log10(eta / mPa s) = -0.6494 + 2568 / T, pure iron's, used for the alloy at its T_m.
 material SS_316L
   density               8000     # [1] ([3]: 7957 at 298 K)
   youngs_modulus        193e9    # [1]
@@ -28,6 +33,8 @@ material SS_316L
   specific_heat         500      # [1] ([3]: 483 at 298 K)
   thermal_conductivity  16.3     # [1] at 100 C ([3]: 13.8 at 298 K)
   melting_temperature   1673     # [1] liquidus; the T_m quoted with [2]
+  latent_heat_fusion    247e3    # [F] 13.81 kJ/mol / 55.845 g/mol, pure Fe for the alloy
+  melt_viscosity        0.00768  # [V] Pa s
   reference_temperature 298      # room temperature, as copper.mps
   tensile_strength      558e6    # [1] UTS, annealed, typical
   taylor_quinney        0.9      # common choice for metals (Taylor & Quinney 1934)

@@ -5,12 +5,18 @@
 # No trustworthy Johnson-Cook set for CP-Ti was found, so none is given. The curve is bilinear
 # from the handbook minima (yield 275 MPa on the elastic line, UTS 345 MPa at the 20% elongation,
 # flat beyond): constructed, not a measured curve.
+# [F] CRC Handbook of Chemistry and Physics, enthalpy of fusion of the elements (as recalled):
+#     Ti 14.15 kJ/mol.
+# [V] Paradis & Rhim (electrostatic levitation), Int. J. Thermophys. 23 (2002) 825 (abstract read
+#     in the stored public pages): liquid Ti, eta = 4.42 - 6.67e-3 (T - 1943 K) mPa s; at T_m.
 material Ti_grade2
   density               4510     # [1]
   youngs_modulus        105e9    # [1]
   poisson_ratio         0.34     # [1]
   specific_heat         523      # [1]
   melting_temperature   1941     # [1]
+  latent_heat_fusion    296e3    # [F] 14.15 kJ/mol / 47.867 g/mol, pure Ti
+  melt_viscosity        0.00442  # [V] Pa s
   reference_temperature 293      # room temperature (20 C)
   tensile_strength      345e6    # [1] UTS, minimum
   taylor_quinney        0.9

@@ -27,6 +27,10 @@
 #     Ti-6Al-4V, so C = 0.014 probably under-states its rate hardening.
 #   T_m 1941 K from [1]; rate0 1/s (the reference rate of [3] not checked).
 # Use it to study rate and temperature effects against Ti_grade2, not as measured behaviour.
+# [F] CRC Handbook of Chemistry and Physics, enthalpy of fusion of the elements (as recalled):
+#     Ti 14.15 kJ/mol.
+# [V] Paradis & Rhim (electrostatic levitation), Int. J. Thermophys. 23 (2002) 825 (abstract read
+#     in the stored public pages): liquid Ti, eta = 4.42 - 6.67e-3 (T - 1943 K) mPa s; at T_m.
 material Ti_grade2_jc
   density               4510     # [1]
   youngs_modulus        105e9    # [1]
@@ -34,6 +38,8 @@ material Ti_grade2_jc
   specific_heat         523      # [1]
   thermal_conductivity  16.4     # [1] grade 2 at 20 C
   melting_temperature   1941     # [1]
+  latent_heat_fusion    296e3    # [F] 14.15 kJ/mol / 47.867 g/mol, pure Ti
+  melt_viscosity        0.00442  # [V] Pa s
   reference_temperature 293      # room temperature (20 C), as titanium.mps
   tensile_strength      345e6    # [1] UTS, minimum (as titanium.mps)
   taylor_quinney        0.9      # common choice for metals (Taylor & Quinney 1934)

@@ -79,6 +79,7 @@ void FixMPSHeat::init()
   const int ntypes = atom->ntypes;
   conductivity.assign(ntypes + 1, 0.0);
   capacity.assign(ntypes + 1, 0.0);
+  type_fusion.assign(ntypes + 1, mps::Fusion{});
   cutoff = 0.0;
   for (int t = 1; t <= ntypes; t++) {
     const int m = pair->material_of_type(t);
@@ -91,6 +92,7 @@ void FixMPSHeat::init()
                  mat.name, mat.file, mat.line, t);
     conductivity[t] = mat.thermal_conductivity;
     capacity[t] = mat.density * mat.specific_heat;
+    type_fusion[t] = {mat.melting_temperature, capacity[t], mat.density * mat.latent_heat};
     cutoff = std::max(cutoff, pair->family_radius(t, t));
   }
   if (const MPSContact *contact = pair->contact())
@@ -300,11 +302,12 @@ void FixMPSHeat::post_force(int)
         q += flow;
         if (tallied[c]) interface_heat.add(-h * flow);
       }
-      change[i] = mask[i] & groupbit ? h * q / (capacity[type[i]] * volume[i]) : 0.0;
+      change[i] = mask[i] & groupbit ? h * q / volume[i] : 0.0;
     }
     for (int i = 0; i < nlocal; i++) {
-      trial[i][T] += change[i];
-      plastic->state[i][T] += change[i];
+      const mps::Fusion &fusion = type_fusion[type[i]];
+      for (double *row : {trial[i], plastic->state[i]})
+        fusion.add_heat(change[i], row[T], row[mps::plastic::melt]);
     }
   }
 }
@@ -326,7 +329,8 @@ double FixMPSHeat::compute_scalar()
   mps::ExactSum e;
   for (int i = 0; i < atom->nlocal; i++)
     if (atom->mask[i] & groupbit)
-      e += capacity[atom->type[i]] * volume[i] * plastic->trial[i][mps::plastic::temperature];
+      e += volume[i] * (capacity[atom->type[i]] * plastic->trial[i][mps::plastic::temperature] +
+                        type_fusion[atom->type[i]].rho_L * plastic->trial[i][mps::plastic::melt]);
   return mps_exact_sum(world, e);
 }
 

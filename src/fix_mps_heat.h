@@ -15,6 +15,7 @@ FixStyle(mps/heat,FixMPSHeat);
 
 #include "mps_channel.h"
 
+#include "kernel/material/fusion.h"
 #include "kernel/math/exact_sum.h"
 
 #include <vector>
@@ -29,9 +30,10 @@ namespace LAMMPS_NS {
 // atoms of the fix group change temperature; the others are held at theirs (a boundary at a fixed
 // temperature). Sub-cycled when the step exceeds the explicit limit. Sums run over each atom's
 // partners in atom-ID order, so the temperatures do not depend on the number of ranks. Global
-// scalar: the thermal energy sum rho c_p V T of the group; vector: [1] the heat conducted across
-// interfaces since the fix was defined, from lower- into higher-numbered bodies, [2] the sub-steps
-// of the last step. Both sums are exact (mps::ExactSum): the same bits on any number of ranks.
+// scalar: the thermal energy sum V (rho c_p T + rho L f) of the group (f: molten fraction); vector:
+// [1] the heat conducted across interfaces since the fix was defined, from lower- into
+// higher-numbered bodies, [2] the sub-steps of the last step. Both sums are exact (mps::ExactSum):
+// the same bits on any number of ranks.
 class FixMPSHeat : public Fix {
  public:
   FixMPSHeat(class LAMMPS *, int, char **);
@@ -55,12 +57,13 @@ class FixMPSHeat : public Fix {
   class NeighList *list = nullptr;
   std::vector<double> n0, lambda; // per type: weight sum and lambda of an interior particle
   std::vector<double> conductivity, capacity; // per type: k and rho c_p
+  std::vector<mps::Fusion> type_fusion;       // per type: the heat that melting takes
   double cutoff = 0.0;
   bigint built_at = -1;             // neighbor->lastcall of the partners below
   std::vector<int> offset, partner; // partners of owned atoms, by atom ID
   std::vector<double> conductance;  // G of each partner, this step
   std::vector<char> tallied;        // the partner is of a higher-numbered body: its heat is tallied
-  std::vector<double> change;       // scratch: the temperature change of a sub-step
+  std::vector<double> change;       // scratch: the heat per unit volume of a sub-step
   mps::ExactSum interface_heat;     // heat across interfaces (this rank's share)
   int substeps = 1;
   std::vector<double> touch_weight; // owned and ghost (measure_touch)

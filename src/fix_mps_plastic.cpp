@@ -11,6 +11,7 @@
 #include "kernel/material/hardening.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "input.h"
 #include "variable.h"
@@ -18,6 +19,7 @@
 #include "memory.h"
 #include "modify.h"
 
+#include <algorithm>
 #include <cstring>
 #include <vector>
 
@@ -61,7 +63,7 @@ FixMPSPlastic::FixMPSPlastic(LAMMPS *lmp, int narg, char **arg)
   extscalar = 1;
   global_freq = 1;
   peratom_flag = 1;
-  size_peratom_cols = 3;
+  size_peratom_cols = 4;
   peratom_freq = 1;
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -84,6 +86,26 @@ int FixMPSPlastic::setmask()
   return INITIAL_INTEGRATE | END_OF_STEP;
 }
 
+// Molten particles have no strength but their melt's viscosity: say how many there are, once
+// per run, so that a run whose answer rests on them does not pass unnoticed.
+void FixMPSPlastic::post_run()
+{
+  int local[2] = {0, 0}; // partly and fully molten
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double f = trial[i][mps::plastic::melt];
+    local[0] += f > 0.0;
+    local[1] += f >= 1.0;
+  }
+  int all[2] = {0, 0};
+  MPI_Allreduce(local, all, 2, MPI_INT, MPI_SUM, world);
+  if (all[0] > 0 && comm->me == 0)
+    error->warning(FLERR,
+                   "fix mps/plastic: {} particles are molten at the end of the run ({} fully): "
+                   "they keep their volume but no strength beyond their melt's viscosity "
+                   "(doc/fix_mps_plastic.rst)",
+                   all[0], all[1]);
+}
+
 void FixMPSPlastic::setup(int)
 {
   fill_output();
@@ -95,6 +117,7 @@ void FixMPSPlastic::fill_output()
     output[i][0] = trial[i][mps::plastic::alpha];
     output[i][1] = trial[i][mps::plastic::temperature];
     output[i][2] = trial[i][mps::plastic::instability];
+    output[i][3] = trial[i][mps::plastic::melt];
   }
 }
 
@@ -116,11 +139,18 @@ void FixMPSPlastic::init()
 
   // atoms without a temperature yet take their material's reference temperature
   type_temperature.assign(atom->ntypes + 1, -1.0);
+  type_melting.assign(atom->ntypes + 1, 0.0);
   for (int t = 1; t <= atom->ntypes; t++)
-    if (pair->material_of_type(t) >= 0)
-      type_temperature[t] = pair->material(pair->material_of_type(t)).reference_temperature;
+    if (pair->material_of_type(t) >= 0) {
+      const auto &m = pair->material(pair->material_of_type(t));
+      type_temperature[t] = m.reference_temperature;
+      type_melting[t] = m.melting_temperature;
+    }
   if (!temperature_variable.empty()) temperature_from_variable();
-  for (int i = 0; i < atom->nlocal; i++) set_temperature(i);
+  for (int i = 0; i < atom->nlocal; i++) {
+    set_temperature(i);
+    set_molten(i);
+  }
 }
 
 // temperature v_name: atoms without a temperature yet take the atom-style variable's value
@@ -163,6 +193,15 @@ void FixMPSPlastic::set_temperature(int i)
   trial[i][mps::plastic::temperature] = T;
 }
 
+// A solid particle above its melting temperature (one that starts there) is molten; heating
+// keeps the two consistent from then on (fusion.h).
+void FixMPSPlastic::set_molten(int i)
+{
+  const double Tm = type_melting[atom->type[i]];
+  if (Tm > 0.0 && state[i][mps::plastic::temperature] > Tm && state[i][mps::plastic::melt] == 0.0)
+    state[i][mps::plastic::melt] = trial[i][mps::plastic::melt] = 1.0;
+}
+
 // An elastic state: C_p^-1 = I, no plastic strain or work, at the initial temperature.
 void FixMPSPlastic::init_state(int i)
 {
@@ -172,6 +211,7 @@ void FixMPSPlastic::init_state(int i)
   s[mps::plastic::temperature] = initial_temperature > 0.0 ? initial_temperature : -1.0;
   s[mps::plastic::work] = 0.0;
   s[mps::plastic::instability] = 0.0;
+  s[mps::plastic::melt] = 0.0;
   memcpy(trial[i], s, NVALUES * sizeof(double));
   last_increment[i] = 0.0;
   set_temperature(i);
@@ -184,11 +224,11 @@ void FixMPSPlastic::keep_state(int i)
 
 void FixMPSPlastic::absorb_work(int i, double W, const mps::MaterialLaw &law, double V)
 {
-  const double rho_cp_V = law.data.density * law.data.specific_heat * V;
-  const double dT = rho_cp_V > 0.0 ? law.data.taylor_quinney * W / rho_cp_V : 0.0;
+  const mps::Fusion fusion = law.fusion();
+  const double q = V > 0.0 ? law.data.taylor_quinney * W / V : 0.0;
   for (double *row : {state[i], trial[i]}) {
     row[mps::plastic::work] += W;
-    row[mps::plastic::temperature] += dT;
+    fusion.add_heat(q, row[mps::plastic::temperature], row[mps::plastic::melt]);
   }
 }
 
@@ -234,7 +274,7 @@ void FixMPSPlastic::grow_arrays(int nmax)
 {
   memory->grow(state, nmax, NVALUES, "mps/plastic:state");
   memory->grow(trial, nmax, NVALUES, "mps/plastic:trial");
-  memory->grow(output, nmax, 3, "mps/plastic:output");
+  memory->grow(output, nmax, 4, "mps/plastic:output");
   memory->grow(last_increment, nmax, "mps/plastic:last_increment");
   array_atom = output;
 }
@@ -274,9 +314,10 @@ void FixMPSPlastic::unpack_restart(int nlocal, int nth)
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
   const int count = static_cast<int>(extra[nlocal][m++]);
-  // files written before 18 Dec 2026 hold no instability flag (9 state values), and before the
-  // last increment was kept no increment either
-  const int nstate = count >= NVALUES + 2 ? NVALUES : mps::plastic::instability;
+  // older files hold fewer state values, the first ones of today's row: 10 (no molten fraction),
+  // 9 (no instability flag either) with the last increment, or 9 without it
+  const int nstate = count == mps::plastic::instability + 1 ? mps::plastic::instability
+                                                            : std::min(count - 2, NVALUES);
   init_state(nlocal);
   for (int k = 0; k < nstate; k++) state[nlocal][k] = trial[nlocal][k] = extra[nlocal][m++];
   last_increment[nlocal] = count > nstate + 1 ? extra[nlocal][m] : 0.0;

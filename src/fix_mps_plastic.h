@@ -25,7 +25,8 @@ namespace LAMMPS_NS {
 // (6 components, tensor formulation), the equivalent plastic strain and the temperature, plus
 // the plastic work for the energy balance; per bond (pairwise formulation): the plastic
 // extension, kept with the family in FixMPSReference. Per-atom output: [1] equivalent plastic
-// strain, [2] temperature, [3] adiabatic shear instability flag (Johnson-Cook); global scalar:
+// strain, [2] temperature, [3] adiabatic shear instability flag (Johnson-Cook), [4] molten
+// fraction; global scalar:
 // plastic work (dissipated energy). pair_style mps/elastoplastic computes the step's update into
 // the trial arrays; this fix commits it when the next step starts, so a force evaluation repeated
 // at the same positions (the setup of the next run, a restart, rerun) recomputes the same trial
@@ -39,6 +40,7 @@ class FixMPSPlastic : public Fix {
   void setup(int) override;
   void initial_integrate(int) override;
   void end_of_step() override;
+  void post_run() override;
   double compute_scalar() override;
   double memory_usage() override;
   void grow_arrays(int) override;
@@ -64,8 +66,8 @@ class FixMPSPlastic : public Fix {
   // per atom: the equivalent plastic strain increment of the last step, where the next
   // return's iteration starts (moves with the atom, and in restart files)
   double *last_increment;
-  double **output;            // per-atom array for dumps: equivalent plastic strain, temperature
-  double initial_temperature; // <= 0: each material's reference temperature
+  double **output; // per-atom array for dumps: plastic strain, temperature, flag, molten fraction
+  double initial_temperature;       // <= 0: each material's reference temperature
   std::string temperature_variable; // temperature v_name: the initial temperature per atom
   double failure_strain;            // > 0: particles reaching this plastic strain are detached
   // the hardening law of every material (a name of mps::Hardening); empty: each material's own
@@ -75,8 +77,10 @@ class FixMPSPlastic : public Fix {
   bool pairwise;
   class FixMPSReference *fixref;
   std::vector<double> type_temperature; // reference temperature per type (-1: no material yet)
+  std::vector<double> type_melting;     // melting temperature per type (0: does not melt)
   void init_state(int i);
   void set_temperature(int i);
+  void set_molten(int i);
   void temperature_from_variable();
   void fill_output();
 };

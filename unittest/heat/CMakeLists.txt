@@ -36,3 +36,26 @@ foreach(h 2e4 0)
   mps_add_deck_test(NAME heat.contact.h${h} DECK in.heat NP 2 VARS "mode=contact;h=${h}"
                     CHECK_LOG "MPS CHECK PASS heat contact h ${h}" LABELS heat)
 endforeach()
+
+# Melting by conduction, the one-phase Stefan problem (in.stefan): the growth of the melt length
+# from 0.25 s to 1 s against the Neumann solution, tolerance 2 % (measured 0.29 %: 6.2184
+# spacings against 6.2006); the molten particles counted in the end-of-run warning; the
+# temperatures and molten fractions to the last bit on 2 and 4 ranks and through a restart at
+# 0.25 s (the molten fraction is a slot of fix mps/plastic's restart state).
+set(stefan_ref ${CMAKE_CURRENT_BINARY_DIR}/out/heat.stefan.np1/stefan.dump)
+foreach(np 1 2 4)
+  set(args NAME heat.stefan.np${np} DECK in.stefan NP ${np}
+      CHECK_LOG "MPS CHECK PASS heat stefan"
+      CHECK_LOG "WARNING: fix mps/plastic: 60 particles are molten at the end of the run"
+      LABELS heat decomposition)
+  if(np GREATER 1)
+    list(APPEND args COMPARE "stefan.dump:${stefan_ref}:--rtol 0 --atol 0")
+  endif()
+  mps_add_deck_test(${args})
+endforeach()
+mps_add_deck_test(NAME heat.stefan.restart DECK in.stefan NP 2 VARS "restart=yes"
+                  CHECK_LOG "MPS CHECK PASS heat stefan"
+                  COMPARE "stefan.dump:${stefan_ref}:--rtol 0 --atol 0" LABELS heat restart)
+set_tests_properties(heat.stefan.np1 PROPERTIES FIXTURES_SETUP stefan_ref)
+set_tests_properties(heat.stefan.np2 heat.stefan.np4 heat.stefan.restart
+                     PROPERTIES FIXTURES_REQUIRED stefan_ref)

@@ -21,3 +21,14 @@ material half_conductor
   reference_temperature 300
   curve                 1000 1000   # yield at strain 1000: elastic in these tests
 end
+material fusible_conductor
+  density               1000
+  youngs_modulus        1
+  poisson_ratio         0.3
+  specific_heat         1000
+  thermal_conductivity  100       # diffusivity 1e-4 m2/s
+  melting_temperature   500
+  latent_heat_fusion    1e5       # Stefan number c_p (600 - 500) / L = 1
+  reference_temperature 500       # solid at the melting temperature
+  curve                 1000 1000 # elastic
+end

@@ -190,7 +190,8 @@ TEST(PlasticState, NamedSlotsRoundTrip)
     for (int b = 0; b < 3; ++b) EXPECT_EQ(back.a[a][b], C.a[a][b]);
   EXPECT_EQ(mps::plastic::alpha, 6);
   EXPECT_EQ(mps::plastic::instability, 9);
-  EXPECT_EQ(mps::plastic::size, 10);
+  EXPECT_EQ(mps::plastic::melt, 10);
+  EXPECT_EQ(mps::plastic::size, 11);
   double bonds[3 * mps::bond::size] = {};
   mps::bond::slot(bonds, 2)[mps::bond::trial_extension] = 4.0;
   EXPECT_EQ(bonds[2 * mps::bond::size + 1], 4.0);

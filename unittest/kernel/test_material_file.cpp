@@ -271,3 +271,21 @@ TEST(MaterialFile, EndTakesNoValue)
 {
   expect_error(with_line(16, "end 1"), 16, "'end' takes no value");
 }
+
+// Melting: latent heat and viscosity of the melt are read, must not be negative, and need the
+// melting temperature they belong to.
+TEST(MaterialFile, MeltingKeywords)
+{
+  const auto m = parse_material_file(
+      with_line(11, "  latent_heat_fusion 209e3\n  melt_viscosity 4.4e-3"), file);
+  EXPECT_EQ(m[0].latent_heat, 209e3);
+  EXPECT_EQ(m[0].melt_viscosity, 4.4e-3);
+  EXPECT_EQ(m[1].latent_heat, 0.0);
+  expect_error(with_line(11, "  latent_heat_fusion -1"), 11, "latent_heat_fusion must be >= 0");
+  expect_error(with_line(11, "  melt_viscosity -1e-3"), 11, "melt_viscosity must be >= 0");
+  expect_error(with_line(11, "  latent_heat_fusion 1 2"), 11, "takes 1 value");
+  // CP_Ti (lines 18-22) has no melting temperature: the error is on its 'end' line, one further
+  // down for the added line
+  expect_error(with_line(21, "  poisson_ratio 0.34\n  latent_heat_fusion 296e3"), 23,
+               "no melting_temperature");
+}

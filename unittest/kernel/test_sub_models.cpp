@@ -77,7 +77,9 @@ TEST(HardeningTable, MakeBuildsTheNamedLaw)
   EXPECT_EQ(jc.T_ref, 298.0);
   // the flow stress the return mapping sees is the law's own
   double sy, dsy;
-  law.with_flow(0.0, 298.0, 1e-9, [&](const auto &flow) { flow(0.0, sy, dsy); });
+  double row[mps::plastic::size] = {};
+  row[mps::plastic::temperature] = 298.0;
+  law.with_flow(row, 1e-9, [&](const auto &flow) { flow(0.0, sy, dsy); });
   EXPECT_EQ(sy, 90e6);
 }
 

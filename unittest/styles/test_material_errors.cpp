@@ -147,16 +147,16 @@ TEST_F(MPSMaterialFileErrors, TruncatedFile)
   ASSERT_NE(cut, std::string::npos);
   const auto whole = material_file("cut_line.mps", full.substr(0, cut));
   EXPECT_LAMMPS_ERROR("Material file error: " + whole +
-                          ":6: material 'Cu_OFHC' is not closed by 'end' \\(truncated file\\?\\)",
+                          ":11: material 'Cu_OFHC' is not closed by 'end' \\(truncated file\\?\\)",
                       command("pair_coeff 1 1 " + whole + " Cu_OFHC"));
-  // "curve 0.021" on line 22: the cut leaves one value of two
+  // "curve 0.021" on line 29: the cut leaves one value of two
   const auto half = material_file("cut_value.mps", full.substr(0, cut + 13));
   EXPECT_LAMMPS_ERROR("Material file error: " + half +
-                          ":22: keyword 'curve' takes 2 value\\(s\\), found 1",
+                          ":29: keyword 'curve' takes 2 value\\(s\\), found 1",
                       command("pair_coeff 1 1 " + half + " Cu_OFHC"));
   // nothing left but the header comments
   const auto header = material_file("cut_header.mps", full.substr(0, full.find("material")));
-  EXPECT_LAMMPS_ERROR("Material file error: " + header + ":5: no material in file",
+  EXPECT_LAMMPS_ERROR("Material file error: " + header + ":10: no material in file",
                       command("pair_coeff 1 1 " + header + " Cu_OFHC"));
 }
 
@@ -364,7 +364,7 @@ TEST_F(MPSDeckInputErrors, FixPlasticJohnsonCookMissing)
   command("pair_coeff * * " + potential("titanium.mps Ti_grade2"));
   command("fix plastic all mps/plastic hardening johnson_cook");
   EXPECT_LAMMPS_ERROR("fix mps/plastic hardening johnson_cook: material 'Ti_grade2' \\(file "
-                      ".*titanium.mps, line 8\\) has no johnson_cook data",
+                      ".*titanium.mps, line 12\\) has no johnson_cook data",
                       command("run 0"));
 }
 

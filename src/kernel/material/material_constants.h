@@ -11,6 +11,8 @@ struct MaterialConstants {
   double specific_heat = 0, melting_temperature = 0, reference_temperature = 298.0;
   double tensile_strength = 0, taylor_quinney = 0.9;
   double thermal_conductivity = 0; // W/(m K); 0: not given (fix mps/heat needs it)
+  double latent_heat = 0;          // J/kg, of fusion; 0: melting takes no heat
+  double melt_viscosity = 0;       // Pa s, of the molten material
 };
 
 // What a sub-model's material-file reader calls on a bad line: fail(message) throws with the

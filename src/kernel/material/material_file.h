@@ -140,6 +140,9 @@ inline std::vector<Material> parse_material_file(const std::string &text, const 
       if (cur->density <= 0) fail("material '" + cur->name + "' has no positive density");
       if (cur->youngs <= 0) fail("material '" + cur->name + "' has no positive youngs_modulus");
       if (cur->poisson < 0) fail("material '" + cur->name + "' has no poisson_ratio");
+      if ((cur->latent_heat > 0 || cur->melt_viscosity > 0) && cur->melting_temperature <= 0)
+        fail("material '" + cur->name +
+             "' gives latent_heat_fusion or melt_viscosity but no melting_temperature");
       cur = nullptr;
     } else if (key == "density") {
       want(1);
@@ -173,6 +176,14 @@ inline std::vector<Material> parse_material_file(const std::string &text, const 
       want(1);
       if (v[0] <= 0) fail("thermal_conductivity must be positive");
       cur->thermal_conductivity = v[0];
+    } else if (key == "latent_heat_fusion") {
+      want(1);
+      if (v[0] < 0) fail("latent_heat_fusion must be >= 0");
+      cur->latent_heat = v[0];
+    } else if (key == "melt_viscosity") {
+      want(1);
+      if (v[0] < 0) fail("melt_viscosity must be >= 0");
+      cur->melt_viscosity = v[0];
     } else if (key == "taylor_quinney") {
       want(1);
       if (v[0] < 0 || v[0] > 1) fail("taylor_quinney must lie in [0, 1]");

@@ -1,9 +1,11 @@
 // A material as the force loops use it: the constants of the material file resolved for the
-// kinematics, its hardening law (hardening.h) when fix mps/plastic is defined, and the heating
-// and instability flag of a plastic step (rows named in plastic_state.h).
+// kinematics, its hardening law (hardening.h) when fix mps/plastic is defined, the strength it
+// loses as it melts (fusion.h), and the heating and instability flag of a plastic step (rows
+// named in plastic_state.h).
 #pragma once
 
 #include "kernel/material/elastic.h"
+#include "kernel/material/fusion.h"
 #include "kernel/material/hardening.h"
 #include "kernel/material/material_file.h"
 #include "kernel/material/plastic_state.h"
@@ -36,26 +38,55 @@ struct MaterialLaw {
     return std::visit([&](const auto &h) { return h.describe(data); }, *hardening);
   }
 
-  // body(flow) with the flow stress functor flow(da, sigma_y, dsigma_y/dda) of this law at
-  // the committed plastic strain alpha_n and temperature T_n, over a step dt
-  template <class Body> auto with_flow(double alpha_n, double T_n, double dt, Body &&body) const
+  Fusion fusion() const
   {
-    return std::visit([&](const auto &h) { return body(h.increment(alpha_n, dt, T_n)); },
-                      *hardening);
+    return {data.melting_temperature, data.density * data.specific_heat,
+            data.density * data.latent_heat};
   }
 
-  // Temperature, plastic work and instability flag of the trial state after a plastic strain
-  // increment dalpha at flow stress sigma_y over dt in a particle of volume V: adiabatic heating
-  // by the Taylor-Quinney fraction; the flag is raised (and kept) once the adiabatic tangent of
-  // a thermally softening law at the new state is <= 0 while the particle flows.
+  // A partly molten point: (1 - f) of the solid's flow stress plus the viscous stress of the
+  // melt, 3 eta dalpha / dt (the J2 form of a Newtonian deviatoric stress 2 eta dev d).
+  template <class Solid> struct MoltenFlow {
+    Solid solid;
+    double strength; // 1 - f
+    double viscous;  // 3 eta / dt
+    void operator()(double da, double &sy, double &dsy) const
+    {
+      solid(da, sy, dsy);
+      sy = strength * sy + viscous * da;
+      dsy = strength * dsy + viscous;
+    }
+  };
+
+  // body(flow) with the flow stress functor flow(da, sigma_y, dsigma_y/dda) of this law at the
+  // committed state row (plastic strain, temperature, molten fraction), over a step dt
+  template <class Body> auto with_flow(const double *state, double dt, Body &&body) const
+  {
+    const double f = state[plastic::melt];
+    return std::visit(
+        [&](const auto &h) {
+          const auto solid = h.increment(state[plastic::alpha], dt, state[plastic::temperature]);
+          if (!(f > 0.0)) return body(solid);
+          const double viscous = dt > 0.0 ? 3.0 * data.melt_viscosity / dt : 0.0;
+          return body(MoltenFlow<decltype(solid)>{solid, 1.0 - f, viscous});
+        },
+        *hardening);
+  }
+
+  // Temperature, molten fraction, plastic work and instability flag of the trial state after a
+  // plastic strain increment dalpha at flow stress sigma_y over dt in a particle of volume V:
+  // adiabatic heating by the Taylor-Quinney fraction (melting takes its latent heat); the flag is
+  // raised (and kept) once the adiabatic tangent of a thermally softening law at the new state is
+  // <= 0 while the particle flows.
   void heat(const double *state, double *trial, double sigma_y, double dalpha, double dt,
             double volume) const
   {
     const double rho_cp = data.density * data.specific_heat;
     const double work = sigma_y * dalpha;
-    const double T =
-        state[plastic::temperature] + (rho_cp > 0.0 ? data.taylor_quinney * work / rho_cp : 0.0);
+    double T = state[plastic::temperature], f = state[plastic::melt];
+    fusion().add_heat(data.taylor_quinney * work, T, f);
     trial[plastic::temperature] = T;
+    trial[plastic::melt] = f;
     trial[plastic::work] = state[plastic::work] + volume * work;
     double flag = state[plastic::instability];
     if (flag < 1.0 && dalpha > 0.0 && dt > 0.0 &&

@@ -37,10 +37,9 @@ inline MaterialPointResult material_point(const MaterialLaw &law, const Mat<3> &
     js.alpha = state[plastic::alpha];
     js.guess = guess;
     J2Result j2;
-    r.ok = law.with_flow(state[plastic::alpha], state[plastic::temperature], dt,
-                         [&](const auto &flow) {
-                           return j2_update(F, law.elastic.bulk, law.elastic.mu, flow, js, j2);
-                         });
+    r.ok = law.with_flow(state, dt, [&](const auto &flow) {
+      return j2_update(F, law.elastic.bulk, law.elastic.mu, flow, js, j2);
+    });
     if (!r.ok) return r;
     r.tau = j2.tau;
     r.W = j2.energy;
@@ -58,9 +57,8 @@ inline PairwisePlasticResult particle_return(const MaterialLaw &law, double sum_
                                              double volume)
 {
   const double mu = law.elastic.mu;
-  const auto r =
-      law.with_flow(state[plastic::alpha], state[plastic::temperature], dt,
-                    [&](const auto &flow) { return pairwise_return(sum_w_ee, n0, d, mu, flow); });
+  const auto r = law.with_flow(
+      state, dt, [&](const auto &flow) { return pairwise_return(sum_w_ee, n0, d, mu, flow); });
   trial[plastic::alpha] = state[plastic::alpha] + r.dalpha;
   law.heat(state, trial, r.sigma_y, r.dalpha, dt, volume);
   return r;

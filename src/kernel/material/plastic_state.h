@@ -1,9 +1,9 @@
 // Names for the plastic state as fix mps/plastic and FixMPSReference store it. Per particle, one
 // row of plastic::size doubles (committed and trial copies): the inverse plastic right
 // Cauchy-Green tensor C_p^-1 (tensor formulation), the equivalent plastic strain, the
-// temperature, the plastic work and the adiabatic shear instability flag. Per bond of the pairwise
-// formulation, bond::size doubles in the family's partner slot: the plastic extension, committed
-// and trial.
+// temperature, the plastic work, the adiabatic shear instability flag and the molten fraction. Per
+// bond of the pairwise formulation, bond::size doubles in the family's partner slot: the plastic
+// extension, committed and trial.
 #pragma once
 
 #include "kernel/math/small_matrix.h"
@@ -17,7 +17,8 @@ enum Slot : int {
   temperature = 7,
   work = 8,        // plastic work of the particle (J)
   instability = 9, // 1 once the adiabatic tangent of the flow stress reached 0 while flowing
-  size = 10
+  melt = 10,       // molten fraction in [0, 1] (fusion.h)
+  size = 11
 };
 
 inline Mat<3> load_cp_inv(const double *s)
