@@ -306,8 +306,10 @@ void FixMPSHeat::post_force(int)
     }
     for (int i = 0; i < nlocal; i++) {
       const mps::Fusion &fusion = type_fusion[type[i]];
-      for (double *row : {trial[i], plastic->state[i]})
+      for (double *row : {trial[i], plastic->state[i]}) {
         fusion.add_heat(change[i], row[T], row[mps::plastic::melt]);
+        row[mps::plastic::peak_temperature] = std::max(row[mps::plastic::peak_temperature], row[T]);
+      }
     }
   }
 }

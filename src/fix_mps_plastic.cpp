@@ -63,7 +63,7 @@ FixMPSPlastic::FixMPSPlastic(LAMMPS *lmp, int narg, char **arg)
   extscalar = 1;
   global_freq = 1;
   peratom_flag = 1;
-  size_peratom_cols = 4;
+  size_peratom_cols = 5;
   peratom_freq = 1;
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -118,6 +118,7 @@ void FixMPSPlastic::fill_output()
     output[i][1] = trial[i][mps::plastic::temperature];
     output[i][2] = trial[i][mps::plastic::instability];
     output[i][3] = trial[i][mps::plastic::melt];
+    output[i][4] = trial[i][mps::plastic::peak_temperature];
   }
 }
 
@@ -149,7 +150,7 @@ void FixMPSPlastic::init()
   if (!temperature_variable.empty()) temperature_from_variable();
   for (int i = 0; i < atom->nlocal; i++) {
     set_temperature(i);
-    set_molten(i);
+    complete_state(i);
   }
 }
 
@@ -174,6 +175,7 @@ void FixMPSPlastic::temperature_from_variable()
       continue;
     }
     state[i][mps::plastic::temperature] = trial[i][mps::plastic::temperature] = T[i];
+    state[i][mps::plastic::peak_temperature] = trial[i][mps::plastic::peak_temperature] = T[i];
   }
   int anybad = 0;
   MPI_Allreduce(&bad, &anybad, 1, MPI_INT, MPI_MAX, world);
@@ -191,12 +193,18 @@ void FixMPSPlastic::set_temperature(int i)
   const int t = atom->type[i];
   if (t >= 0 && t < static_cast<int>(type_temperature.size())) T = type_temperature[t];
   trial[i][mps::plastic::temperature] = T;
+  state[i][mps::plastic::peak_temperature] = trial[i][mps::plastic::peak_temperature] = T;
 }
 
-// A solid particle above its melting temperature (one that starts there) is molten; heating
-// keeps the two consistent from then on (fusion.h).
-void FixMPSPlastic::set_molten(int i)
+// The parts of a state that follow from its temperature: a solid particle above its melting
+// temperature (one that starts there) is molten, and heating keeps the two consistent from then
+// on (fusion.h); the peak temperature is at least the temperature (a state read from an older
+// restart file has none).
+void FixMPSPlastic::complete_state(int i)
 {
+  for (double *row : {state[i], trial[i]})
+    row[mps::plastic::peak_temperature] =
+        std::max(row[mps::plastic::peak_temperature], row[mps::plastic::temperature]);
   const double Tm = type_melting[atom->type[i]];
   if (Tm > 0.0 && state[i][mps::plastic::temperature] > Tm && state[i][mps::plastic::melt] == 0.0)
     state[i][mps::plastic::melt] = trial[i][mps::plastic::melt] = 1.0;
@@ -212,6 +220,7 @@ void FixMPSPlastic::init_state(int i)
   s[mps::plastic::work] = 0.0;
   s[mps::plastic::instability] = 0.0;
   s[mps::plastic::melt] = 0.0;
+  s[mps::plastic::peak_temperature] = s[mps::plastic::temperature];
   memcpy(trial[i], s, NVALUES * sizeof(double));
   last_increment[i] = 0.0;
   set_temperature(i);
@@ -229,6 +238,8 @@ void FixMPSPlastic::absorb_work(int i, double W, const mps::MaterialLaw &law, do
   for (double *row : {state[i], trial[i]}) {
     row[mps::plastic::work] += W;
     fusion.add_heat(q, row[mps::plastic::temperature], row[mps::plastic::melt]);
+    row[mps::plastic::peak_temperature] =
+        std::max(row[mps::plastic::peak_temperature], row[mps::plastic::temperature]);
   }
 }
 
@@ -274,7 +285,7 @@ void FixMPSPlastic::grow_arrays(int nmax)
 {
   memory->grow(state, nmax, NVALUES, "mps/plastic:state");
   memory->grow(trial, nmax, NVALUES, "mps/plastic:trial");
-  memory->grow(output, nmax, 4, "mps/plastic:output");
+  memory->grow(output, nmax, 5, "mps/plastic:output");
   memory->grow(last_increment, nmax, "mps/plastic:last_increment");
   array_atom = output;
 }
@@ -314,8 +325,9 @@ void FixMPSPlastic::unpack_restart(int nlocal, int nth)
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
   const int count = static_cast<int>(extra[nlocal][m++]);
-  // older files hold fewer state values, the first ones of today's row: 10 (no molten fraction),
-  // 9 (no instability flag either) with the last increment, or 9 without it
+  // older files hold fewer state values, the first ones of today's row: 11 (no peak
+  // temperature), 10 (no molten fraction either), 9 (no instability flag either) with the last
+  // increment, or 9 without it
   const int nstate = count == mps::plastic::instability + 1 ? mps::plastic::instability
                                                             : std::min(count - 2, NVALUES);
   init_state(nlocal);

@@ -26,7 +26,7 @@ namespace LAMMPS_NS {
 // the plastic work for the energy balance; per bond (pairwise formulation): the plastic
 // extension, kept with the family in FixMPSReference. Per-atom output: [1] equivalent plastic
 // strain, [2] temperature, [3] adiabatic shear instability flag (Johnson-Cook), [4] molten
-// fraction; global scalar:
+// fraction, [5] peak temperature; global scalar:
 // plastic work (dissipated energy). pair_style mps/elastoplastic computes the step's update into
 // the trial arrays; this fix commits it when the next step starts, so a force evaluation repeated
 // at the same positions (the setup of the next run, a restart, rerun) recomputes the same trial
@@ -80,7 +80,7 @@ class FixMPSPlastic : public Fix {
   std::vector<double> type_melting;     // melting temperature per type (0: does not melt)
   void init_state(int i);
   void set_temperature(int i);
-  void set_molten(int i);
+  void complete_state(int i);
   void temperature_from_variable();
   void fill_output();
 };

@@ -3,9 +3,11 @@
 include(MPSDeckTest)
 
 # 1D transient against the erf solution (largest error 0.038 K of the 100 K step at a diffusion
-# length of 10 spacings, tolerance 0.1 K) with the thermal energy conserved to 1e-13; the same
-# temperatures to the last bit on 2 and 4 ranks and through a restart half way (the sums run in
-# atom-ID order, so the comparison tolerance is zero).
+# length of 10 spacings, tolerance 0.1 K) with the thermal energy conserved to 1e-13; each
+# particle's peak temperature (fix mps/plastic column 5) exactly the larger of its initial and
+# current temperature (the hot half cools, the cold half warms); the same temperatures and peaks
+# to the last bit on 2 and 4 ranks and through a restart half way (the sums run in atom-ID order,
+# so the comparison tolerance is zero).
 set(heat_ref ${CMAKE_CURRENT_BINARY_DIR}/out/heat.transient.np1/heat.dump)
 set(heat_tol "--rtol 0 --atol 0")
 foreach(np 1 2 4)

@@ -191,7 +191,8 @@ TEST(PlasticState, NamedSlotsRoundTrip)
   EXPECT_EQ(mps::plastic::alpha, 6);
   EXPECT_EQ(mps::plastic::instability, 9);
   EXPECT_EQ(mps::plastic::melt, 10);
-  EXPECT_EQ(mps::plastic::size, 11);
+  EXPECT_EQ(mps::plastic::peak_temperature, 11);
+  EXPECT_EQ(mps::plastic::size, 12);
   double bonds[3 * mps::bond::size] = {};
   mps::bond::slot(bonds, 2)[mps::bond::trial_extension] = 4.0;
   EXPECT_EQ(bonds[2 * mps::bond::size + 1], 4.0);

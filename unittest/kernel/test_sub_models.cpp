@@ -104,7 +104,8 @@ TEST(KinematicsTable, NamesDimensionsAndWhatEachSupports)
 
 TEST(BondingCriteria, EachResolvesItsColumnAndThreshold)
 {
-  EXPECT_EQ(mps::BondingCriteria::choices(), "instability, strain or temperature");
+  EXPECT_EQ(mps::BondingCriteria::choices(),
+            "instability, strain, temperature or peak_temperature");
   mps::MaterialConstants cu, al;
   cu.melting_temperature = 1356;
   cu.reference_temperature = 298;
@@ -123,6 +124,40 @@ TEST(BondingCriteria, EachResolvesItsColumnAndThreshold)
   mps::MaterialConstants no_melt;
   EXPECT_NE(mps::TemperatureCriterion::check_material(no_melt), "");
   EXPECT_EQ(mps::TemperatureCriterion::check_material(cu), "");
+  // the peak temperature: the same threshold on the slot that never falls
+  EXPECT_EQ(mps::PeakTemperatureCriterion::column, mps::plastic::peak_temperature);
+  EXPECT_EQ(mps::PeakTemperatureCriterion::threshold(0.5, cu, al), 615.5);
+  EXPECT_EQ(mps::PeakTemperatureCriterion::describe(0.5, 615.5),
+            "at peak temperature 615.5 K (homologous 0.5)");
+  EXPECT_NE(mps::PeakTemperatureCriterion::check_material(no_melt), "");
+}
+
+// Plastic heating raises the peak temperature with the temperature; a particle that has cooled
+// (its temperature below its peak) keeps its peak, so a pair bonded by the peak stays bonded,
+// while one bonded by the current temperature would not.
+TEST(BondingCriteria, ThePeakTemperatureOutlastsCooling)
+{
+  mps::MaterialLaw law;
+  law.data.density = 8960;
+  law.data.specific_heat = 385;
+  law.data.taylor_quinney = 0.9;
+  law.hardening = mps::CurveHardening({{0.0005, 62e6}, {0.2, 200e6}}, 124e9);
+  double state[mps::plastic::size] = {1, 1, 1}, trial[mps::plastic::size] = {};
+  state[mps::plastic::temperature] = 600.0;      // cooled by conduction
+  state[mps::plastic::peak_temperature] = 900.0; // after an earlier peak
+  law.heat(state, trial, 100e6, 1e-3, 1e-9, 1e-9);
+  EXPECT_GT(trial[mps::plastic::temperature], 600.0);
+  EXPECT_EQ(trial[mps::plastic::peak_temperature], 900.0);
+  mps::ContactLaw pair;
+  pair.bond_force = 1.0;
+  pair.bond_threshold = 800.0;
+  EXPECT_TRUE(mps::bonded(pair, trial[mps::plastic::peak_temperature]));
+  EXPECT_FALSE(mps::bonded(pair, trial[mps::plastic::temperature]));
+  // heated past its old peak: 880 K + 0.9 * 2e8 / (8960 * 385) = 932 K
+  state[mps::plastic::temperature] = 880.0;
+  law.heat(state, trial, 100e6, 2.0, 1e-9, 1e-9);
+  EXPECT_EQ(trial[mps::plastic::peak_temperature], trial[mps::plastic::temperature]);
+  EXPECT_GT(trial[mps::plastic::peak_temperature], 900.0);
 }
 
 // A pair bonds once the larger of its two values reaches the threshold: one that must bond, one

@@ -89,8 +89,10 @@ TEST_F(MPSHeatBonding, CriterionArguments)
                       command("pair_coeff 1 2 contact normal"));
   EXPECT_NO_THROW(command("pair_coeff 1 2 contact normal hooke adhesion 1e8 strain 0.3"));
   // every form parses: a bare number (the bonding strain), the keywords, tensile, the default
+  EXPECT_LAMMPS_ERROR("pair_coeff contact adhesion peak_temperature must lie in \\(0, 1\\], got 0",
+                      command("pair_coeff 1 2 contact adhesion 1e8 peak_temperature 0"));
   for (const char *rule : {"1e8 0.3", "1e8 strain 0.3", "1e8 temperature 0.5", "1e8 instability",
-                           "tensile", "tensile bond_range 0.5", "1e8"})
+                           "1e8 peak_temperature 0.5", "tensile", "tensile bond_range 0.5", "1e8"})
     EXPECT_NO_THROW(command(std::string("pair_coeff 1 2 contact adhesion ") + rule)) << rule;
 }
 
@@ -112,6 +114,10 @@ TEST_F(MPSHeatBonding, CriteriaNeedTheirMaterialData)
   command("pair_coeff 1 2 contact adhesion 1e8 temperature 0.5");
   EXPECT_LAMMPS_ERROR("pair_coeff 1 2 contact adhesion temperature: material CuCurve needs a "
                       "melting_temperature above its reference_temperature",
+                      command("run 0"));
+  command("pair_coeff 1 2 contact adhesion 1e8 peak_temperature 0.5");
+  EXPECT_LAMMPS_ERROR("pair_coeff 1 2 contact adhesion peak_temperature: material CuCurve needs "
+                      "a melting_temperature above its reference_temperature",
                       command("run 0"));
   command("pair_coeff 1 2 contact adhesion 1e8 strain 0.3");
   EXPECT_NO_THROW(command("run 0"));

@@ -98,6 +98,20 @@ struct TemperatureCriterion {
   }
 };
 
-using BondingCriteria = ModelTable<InstabilityCriterion, StrainCriterion, TemperatureCriterion>;
+// The same threshold on the largest temperature a particle has had: a pair that bonded hot
+// stays bonded as its interface cools (by conduction) below the threshold.
+struct PeakTemperatureCriterion : TemperatureCriterion {
+  static constexpr const char *name = "peak_temperature";
+  static constexpr int column = plastic::peak_temperature;
+  static std::string describe(double h, double threshold)
+  {
+    char s[112];
+    std::snprintf(s, sizeof(s), "at peak temperature %.6g K (homologous %.6g)", threshold, h);
+    return s;
+  }
+};
+
+using BondingCriteria = ModelTable<InstabilityCriterion, StrainCriterion, TemperatureCriterion,
+                                   PeakTemperatureCriterion>;
 
 } // namespace mps

@@ -10,6 +10,7 @@
 #include "kernel/material/material_file.h"
 #include "kernel/material/plastic_state.h"
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -87,6 +88,7 @@ struct MaterialLaw {
     fusion().add_heat(data.taylor_quinney * work, T, f);
     trial[plastic::temperature] = T;
     trial[plastic::melt] = f;
+    trial[plastic::peak_temperature] = std::max(state[plastic::peak_temperature], T);
     trial[plastic::work] = state[plastic::work] + volume * work;
     double flag = state[plastic::instability];
     if (flag < 1.0 && dalpha > 0.0 && dt > 0.0 &&

@@ -1,7 +1,8 @@
 // Names for the plastic state as fix mps/plastic and FixMPSReference store it. Per particle, one
 // row of plastic::size doubles (committed and trial copies): the inverse plastic right
 // Cauchy-Green tensor C_p^-1 (tensor formulation), the equivalent plastic strain, the
-// temperature, the plastic work, the adiabatic shear instability flag and the molten fraction. Per
+// temperature, the plastic work, the adiabatic shear instability flag, the molten fraction and
+// the highest temperature the particle has had. Per
 // bond of the pairwise formulation, bond::size doubles in the family's partner slot: the plastic
 // extension, committed and trial.
 #pragma once
@@ -15,10 +16,11 @@ enum Slot : int {
   cp_inv = 0, // 6 values: xx yy zz xy xz yz
   alpha = 6,  // equivalent plastic strain
   temperature = 7,
-  work = 8,        // plastic work of the particle (J)
-  instability = 9, // 1 once the adiabatic tangent of the flow stress reached 0 while flowing
-  melt = 10,       // molten fraction in [0, 1] (fusion.h)
-  size = 11
+  work = 8,              // plastic work of the particle (J)
+  instability = 9,       // 1 once the adiabatic tangent of the flow stress reached 0 while flowing
+  melt = 10,             // molten fraction in [0, 1] (fusion.h)
+  peak_temperature = 11, // the largest temperature so far: it never falls
+  size = 12
 };
 
 inline Mat<3> load_cp_inv(const double *s)
