@@ -19,8 +19,9 @@ using namespace LAMMPS_NS;
 
 FixMPSReference::FixMPSReference(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), built(false), maxpartner(1), npartner(nullptr), partner(nullptr),
-      x0(nullptr), nbroken(0), npairvalues(0), pairvalues(nullptr), fref(nullptr), reach(0.0),
-      step_factor(-1.0), step_key(0), reach_wanted(0.0)
+      x0(nullptr), nbroken(0), npairvalues(0), pairvalues(nullptr), fref(nullptr),
+      family_q0(nullptr), reach(0.0), step_factor(-1.0), family_reference(-1.0), step_key(0),
+      reach_wanted(0.0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix MPS_REFERENCE command: it is internal");
   restart_global = 1;
@@ -52,6 +53,7 @@ FixMPSReference::~FixMPSReference()
   memory->destroy(x0);
   memory->destroy(pairvalues);
   memory->destroy(fref);
+  memory->destroy(family_q0);
 }
 
 void FixMPSReference::set_maxpartner(int n)
@@ -72,7 +74,7 @@ void FixMPSReference::set_maxpartner(int n)
     pairvalues = grown;
   }
   maxpartner = all;
-  maxexchange = 5 + nextra_values() + maxpartner * (1 + npairvalues);
+  maxexchange = 5 + nowned_values() + maxpartner * (1 + npairvalues);
   memory->grow(partner, atom->nmax, maxpartner, "mps/reference:partner");
 }
 
@@ -84,16 +86,19 @@ void FixMPSReference::set_pair_values(int n)
   memory->create(pairvalues, atom->nmax, maxpartner * npairvalues, "mps/reference:pairvalues");
   for (int i = 0; i < atom->nmax; i++)
     memset(pairvalues[i], 0, sizeof(double) * maxpartner * npairvalues);
-  maxexchange = 5 + nextra_values() + maxpartner * (1 + npairvalues);
+  maxexchange = 5 + nowned_values() + maxpartner * (1 + npairvalues);
 }
 
 void FixMPSReference::enable_fref()
 {
   if (fref) return;
   memory->create(fref, atom->nmax, 9, "mps/reference:fref");
-  for (int i = 0; i < atom->nmax; i++)
+  memory->create(family_q0, atom->nmax, "mps/reference:family_q0");
+  for (int i = 0; i < atom->nmax; i++) {
     for (int k = 0; k < 9; k++) fref[i][k] = (k % 4 == 0) ? 1.0 : 0.0;
-  maxexchange = 5 + nextra_values() + maxpartner * (1 + npairvalues);
+    family_q0[i] = -1.0;
+  }
+  maxexchange = 5 + nowned_values() + maxpartner * (1 + npairvalues);
   // ghosts need it too: the families are chosen, and weighted, in the initial metric
   comm_border = comm_forward = 3 + nextra_values();
 }
@@ -124,8 +129,10 @@ void FixMPSReference::build(const std::vector<int> &offset, const std::vector<ta
   }
   for (int i = 0; i < nlocal; i++) {
     if (newborn && !pending(i)) continue;
-    if (fref && !built)
+    if (fref && !built) {
       for (int k = 0; k < 9; k++) fref[i][k] = (k % 4 == 0) ? 1.0 : 0.0;
+      family_q0[i] = -1.0;
+    }
     x0[i][0] = x[i][0];
     x0[i][1] = x[i][1];
     x0[i][2] = x[i][2];
@@ -155,7 +162,7 @@ double FixMPSReference::memory_usage()
   return (double)nmax * sizeof(int) + (double)nmax * maxpartner * sizeof(tagint) +
          (double)nmax * 3 * sizeof(double) +
          (double)nmax * maxpartner * npairvalues * sizeof(double) +
-         (double)nmax * nextra_values() * sizeof(double);
+         (double)nmax * nowned_values() * sizeof(double);
 }
 
 void FixMPSReference::grow_arrays(int nmax)
@@ -165,7 +172,10 @@ void FixMPSReference::grow_arrays(int nmax)
   memory->grow(x0, nmax, 3, "mps/reference:x0");
   if (npairvalues > 0)
     memory->grow(pairvalues, nmax, maxpartner * npairvalues, "mps/reference:pairvalues");
-  if (fref) memory->grow(fref, nmax, 9, "mps/reference:fref");
+  if (fref) {
+    memory->grow(fref, nmax, 9, "mps/reference:fref");
+    memory->grow(family_q0, nmax, "mps/reference:family_q0");
+  }
 }
 
 void FixMPSReference::copy_arrays(int i, int j, int /*delflag*/)
@@ -175,7 +185,10 @@ void FixMPSReference::copy_arrays(int i, int j, int /*delflag*/)
   memcpy(x0[j], x0[i], 3 * sizeof(double));
   if (npairvalues > 0)
     memcpy(pairvalues[j], pairvalues[i], sizeof(double) * family_size(i) * npairvalues);
-  if (fref) memcpy(fref[j], fref[i], 9 * sizeof(double));
+  if (fref) {
+    memcpy(fref[j], fref[i], 9 * sizeof(double));
+    family_q0[j] = family_q0[i];
+  }
 }
 
 // An atom created during a run (fix deposit, fix pour, create_atoms between runs): its family is
@@ -187,8 +200,10 @@ void FixMPSReference::set_arrays(int i)
   x0[i][1] = atom->x[i][1];
   x0[i][2] = atom->x[i][2];
   if (npairvalues > 0) memset(pairvalues[i], 0, sizeof(double) * maxpartner * npairvalues);
-  if (fref)
+  if (fref) {
     for (int k = 0; k < 9; k++) fref[i][k] = (k % 4 == 0) ? 1.0 : 0.0;
+    family_q0[i] = -1.0;
+  }
 }
 
 int FixMPSReference::pack_exchange(int i, double *buf)
@@ -200,8 +215,10 @@ int FixMPSReference::pack_exchange(int i, double *buf)
   buf[m++] = npartner[i];
   for (int k = 0; k < npartner[i]; k++) buf[m++] = ubuf(partner[i][k]).d;
   for (int v = 0; v < npartner[i] * npairvalues; v++) buf[m++] = pairvalues[i][v];
-  if (fref)
+  if (fref) {
     for (int k = 0; k < 9; k++) buf[m++] = fref[i][k];
+    buf[m++] = family_q0[i];
+  }
   return m;
 }
 
@@ -214,8 +231,10 @@ int FixMPSReference::unpack_exchange(int nlocal, double *buf)
   npartner[nlocal] = static_cast<int>(buf[m++]);
   for (int k = 0; k < npartner[nlocal]; k++) partner[nlocal][k] = (tagint)ubuf(buf[m++]).i;
   for (int v = 0; v < npartner[nlocal] * npairvalues; v++) pairvalues[nlocal][v] = buf[m++];
-  if (fref)
+  if (fref) {
     for (int k = 0; k < 9; k++) fref[nlocal][k] = buf[m++];
+    family_q0[nlocal] = buf[m++];
+  }
   return m;
 }
 
@@ -290,9 +309,10 @@ void FixMPSReference::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
   // list[0] is the layout version: 2 appends the grown reach, 3 the free-flight table, 4 the
-  // reach growth not yet applied and the step factor with its key (after the table)
+  // reach growth not yet applied and the step factor with its key (after the table), 5 the
+  // families' stiffness index the step factor was measured on
   std::vector<double> list = {
-      4.0,     built ? 1.0 : 0.0,   (double)maxpartner, prd0[0], prd0[1],
+      5.0,     built ? 1.0 : 0.0,   (double)maxpartner, prd0[0], prd0[1],
       prd0[2], (double)npairvalues, fref ? 1.0 : 0.0,   reach,   (double)flight_state.size()};
   for (size_t k = 0; k < flight_state.size(); k++) {
     list.push_back(flight_state[k]);
@@ -301,6 +321,7 @@ void FixMPSReference::write_restart(FILE *fp)
   list.push_back(reach_wanted);
   list.push_back(step_factor);
   list.push_back(ubuf(static_cast<bigint>(step_key)).d);
+  list.push_back(family_reference);
   int size = static_cast<int>(list.size() * sizeof(double));
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(list.data(), sizeof(double), list.size(), fp);
@@ -328,6 +349,7 @@ void FixMPSReference::restart(char *buf)
     reach_wanted = tail[0]; // applied at the setup of the run (setup_pre_exchange)
     step_factor = tail[1];
     step_key = static_cast<uint64_t>(ubuf(tail[2]).i);
+    family_reference = list[0] > 4.5 ? tail[3] : -1.0;
   }
 }
 
@@ -341,8 +363,10 @@ int FixMPSReference::pack_restart(int i, double *buf)
   buf[m++] = npartner[i];
   for (int k = 0; k < npartner[i]; k++) buf[m++] = ubuf(partner[i][k]).d;
   for (int v = 0; v < npartner[i] * npairvalues; v++) buf[m++] = pairvalues[i][v];
-  if (fref)
+  if (fref) {
     for (int k = 0; k < 9; k++) buf[m++] = fref[i][k];
+    buf[m++] = family_q0[i];
+  }
   buf[0] = m;
   return m;
 }
@@ -352,7 +376,8 @@ void FixMPSReference::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  m++;
+  const int count = static_cast<int>(extra[nlocal][m++]);
+  const int start = m;
   x0[nlocal][0] = extra[nlocal][m++];
   x0[nlocal][1] = extra[nlocal][m++];
   x0[nlocal][2] = extra[nlocal][m++];
@@ -361,16 +386,19 @@ void FixMPSReference::unpack_restart(int nlocal, int nth)
     partner[nlocal][k] = (tagint)ubuf(extra[nlocal][m++]).i;
   for (int v = 0; v < npartner[nlocal] * npairvalues; v++)
     pairvalues[nlocal][v] = extra[nlocal][m++];
-  if (fref)
+  if (fref) {
     for (int k = 0; k < 9; k++) fref[nlocal][k] = extra[nlocal][m++];
+    // files written before the stiffness index was kept end here: it is taken anew
+    family_q0[nlocal] = m - start + 1 < count ? extra[nlocal][m] : -1.0;
+  }
 }
 
 int FixMPSReference::size_restart(int i)
 {
-  return 5 + nextra_values() + family_size(i) * (1 + npairvalues);
+  return 5 + nowned_values() + family_size(i) * (1 + npairvalues);
 }
 
 int FixMPSReference::maxsize_restart()
 {
-  return 5 + nextra_values() + maxpartner * (1 + npairvalues);
+  return 5 + nowned_values() + maxpartner * (1 + npairvalues);
 }

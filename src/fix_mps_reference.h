@@ -80,6 +80,9 @@ class FixMPSReference : public Fix {
   int npairvalues;     // values per partner
   double **pairvalues; // [atom][partner slot * npairvalues + value]
   double **fref;       // [atom][9] row-major, owned and ghost atoms; null unless enabled
+  // with fref, per owned atom: the stiffness index (mps::family_stiffness) of its family as
+  // first built, which bounds the step of its later references (-1: not taken yet)
+  double *family_q0;
   // updated reference: the distance within which every partner is an owned atom or a ghost
   // (0 until grown: the pair style's break * re)
   double reach;
@@ -90,13 +93,15 @@ class FixMPSReference : public Fix {
   // the pair style's measured step factor (MPSStepEstimator, -1: none yet) and the key of the
   // settings and materials it was measured for
   double step_factor;
+  double family_reference; // the step estimator's, kept with step_factor
   uint64_t step_key;
   // what the pair style checks when a run ends (an error its last force evaluation found)
   std::function<void()> at_end_of_run;
 
  private:
   void set_maxpartner(int);
-  int nextra_values() const { return fref ? 9 : 0; }
+  int nextra_values() const { return fref ? 9 : 0; }  // per atom, to ghosts too
+  int nowned_values() const { return fref ? 10 : 0; } // per owned atom: fref and family_q0
   double reach_wanted; // applied at the next rebuild (0: none pending)
 };
 

@@ -108,6 +108,9 @@ class MPSFormulation : protected Pointers {
   // rest state), per owned atom, handed to fix mps/plastic as dissipated work and heat; returns
   // this rank's sum.
   virtual mps::ExactSum release_reference_energy() { return {}; }
+  // the largest stiffness index (mps::family_stiffness) of the owned particles' families as the
+  // last refresh left them (0: the formulation's step limit does not depend on it)
+  virtual double largest_family_stiffness() const { return 0.0; }
   // per owned atom, 1: eroded by the last pass 1 (settings erode; empty: none)
   virtual const std::vector<char> &eroding() const { return no_erosion; }
   virtual double memory_usage() const = 0;

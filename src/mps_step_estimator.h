@@ -73,6 +73,11 @@ class MPSStepEstimator : protected Pointers {
   void measure(const std::function<void()> &evaluate, const std::function<bool(int)> &moving);
   bool measuring() const { return in_measurement; }
   double step_scale() const { return step_factor; }
+  double spacing_of(int type) const { return spacing[type]; }
+  // the largest stiffness index of the families (mps::family_stiffness) the step factor was
+  // measured on (kept with it; <= 0: none)
+  double family_reference() const { return family_ref; }
+  void set_family_reference(double q) { family_ref = q; }
   // the measured 2 / omega_max itself (-1: not measured in this pair style, e.g. adopted from a
   // restart file)
   const double *linear_limit() const { return &measured_limit; }
@@ -90,6 +95,7 @@ class MPSStepEstimator : protected Pointers {
   // min(1, 2 / omega_max of the particles at the first setup over min l0 / c): every estimate
   // is scaled by it (-1: not measured yet)
   double step_factor = -1.0;
+  double family_ref = -1.0;
   double measured_limit = -1.0;
   double setup_estimate = 0.0; // min l0 / (c + v_max) of the last run's setup
   double setup_vmax = 0.0;

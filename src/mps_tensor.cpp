@@ -37,6 +37,7 @@ MPSTensor::~MPSTensor()
 {
   memory->destroy(shape_inv);
   memory->destroy(hg_stiffness);
+  memory->destroy(family_stiffness);
   memory->destroy(defgrad);
   memory->destroy(kirchhoff);
   memory->destroy(coef);
@@ -49,6 +50,7 @@ void MPSTensor::grow(int n)
   nmax = n;
   memory->destroy(shape_inv);
   memory->destroy(hg_stiffness);
+  memory->destroy(family_stiffness);
   memory->destroy(defgrad);
   memory->destroy(kirchhoff);
   memory->destroy(coef);
@@ -56,6 +58,7 @@ void MPSTensor::grow(int n)
   memory->create(shape_inv, nmax, 9, "pair:shape_inv");
   if (model.families->axis()) memory->create(hoop, nmax, "pair:hoop");
   memory->create(hg_stiffness, nmax, "pair:hg_stiffness");
+  memory->create(family_stiffness, nmax, "pair:family_stiffness");
   if (model.keep_fields) {
     memory->create(defgrad, nmax, 9, "pair:defgrad");
     memory->create(kirchhoff, nmax, 9, "pair:kirchhoff");
@@ -78,6 +81,7 @@ void MPSTensor::geometry(std::vector<char> &ok)
       const double mu = (*model.laws)[model.type_material[type[i]]].elastic.mu;
       hg_stiffness[i] =
           sum_wr2 > 0.0 ? model.settings.hourglass * mu * fam.volume()[i] / sum_wr2 : 0.0;
+      family_stiffness[i] = 0.0;
       if (fam.empty(i)) continue;
       Mat<3> A3 = Mat<3>::zero();
       bool invertible;
@@ -90,6 +94,14 @@ void MPSTensor::geometry(std::vector<char> &ok)
       }
       memcpy(shape_inv[i], &A3.a[0][0], 9 * sizeof(double));
       ok[i] = invertible;
+      const double l0 = model.estimator->spacing_of(type[i]);
+      if (invertible)
+        family_stiffness[i] = dim == 2 ? mps::family_stiffness<2>(view, pos, i, A3, l0)
+                                       : mps::family_stiffness<3>(view, pos, i, A3, l0);
+      // the family as first built (the lattice the step was measured on) sets the index its
+      // later references are measured against
+      double *q0 = model.ref->family_q0;
+      if (q0 && q0[i] < 0.0) q0[i] = family_stiffness[i];
     }
   });
 }
@@ -277,11 +289,22 @@ MPSPassReport MPSTensor::particle_pass(const MPSPass &pass)
     }
 
     if (pass.limit_due) {
+      const double scale = estimator.scale(itype), speed = estimator.signal_speed(v[i], itype);
       if constexpr (AXIS)
-        limit.offer_stretch(estimator.scale(itype), estimator.signal_speed(v[i], itype),
-                            mps::smallest_stretch(Fs, hoop_stretch), tag[i]);
+        limit.offer_stretch(scale, speed, mps::smallest_stretch(Fs, hoop_stretch), tag[i]);
       else
-        limit.offer(estimator.scale(itype), estimator.signal_speed(v[i], itype), Fs, tag[i]);
+        limit.offer(scale, speed, Fs, tag[i]);
+      // a reference family stiffer than both the particle's family as first built and the
+      // stiffest family the step factor was measured on (squeezed, or a few partners nearly on
+      // a line after updates): the ratio of the stiffness indices stands for the reference's
+      // compression, F's stretch for the deformation since
+      const double *q0 = model.ref->family_q0;
+      const double q_ok = q0 ? std::max(q0[i], estimator.family_reference()) : 0.0;
+      if (q_ok > 0.0 && family_stiffness[i] > q_ok)
+        limit.offer_stretch(scale, speed,
+                            std::sqrt(q_ok / family_stiffness[i] *
+                                      mps::smallest_eigenvalue(mps::right_cauchy_green(F))),
+                            tag[i]);
     }
 
     const auto c = mps::tensor_coefficients<D>(F, P, A, volume[i], hg_stiffness[i]);
@@ -382,6 +405,13 @@ template <int D, bool PERIODIC, bool AXIS> mps::ExactSum MPSTensor::release_pass
   return sum;
 }
 
+double MPSTensor::largest_family_stiffness() const
+{
+  double q = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) q = std::max(q, family_stiffness[i]);
+  return q;
+}
+
 template <int D> mps::Mat<D> MPSTensor::inverse_shape(int i) const
 {
   Mat<D> A;
@@ -417,7 +447,7 @@ void MPSTensor::cauchy_stress(int i, double *sigma) const
 
 double MPSTensor::memory_usage() const
 {
-  // per atom: the coefficients, A (9), the hourglass stiffness, kept F and tau (18), the hoop
-  // force (axisymmetric)
-  return (double)nmax * (ncoef + 10 + (defgrad ? 18 : 0) + (hoop ? 1 : 0)) * sizeof(double);
+  // per atom: the coefficients, A (9), the hourglass stiffness and the family's stiffness index,
+  // kept F and tau (18), the hoop force (axisymmetric)
+  return (double)nmax * (ncoef + 11 + (defgrad ? 18 : 0) + (hoop ? 1 : 0)) * sizeof(double);
 }

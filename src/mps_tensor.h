@@ -29,6 +29,7 @@ class MPSTensor : public MPSFormulation {
   void cauchy_stress(int i, double *sigma) const override;
   const double *const *kept_deformation() const override { return defgrad; }
   const std::vector<char> &eroding() const override { return eroded; }
+  double largest_family_stiffness() const override;
   mps::ExactSum release_reference_energy() override;
   double memory_usage() const override;
 
@@ -37,11 +38,12 @@ class MPSTensor : public MPSFormulation {
   int nmax = 0;
   double **shape_inv = nullptr; // A_i, 3x3 row-major
   double *hg_stiffness = nullptr;
-  double **defgrad = nullptr;   // material F (keep_fields only)
-  double **kirchhoff = nullptr; // tau (keep_fields only)
-  double **coef = nullptr;      // owned and ghost
-  double *hoop = nullptr;       // axisymmetric: the radial hoop force of each owned ring
-  std::vector<char> eroded;     // owned: flagged by the last pass 1 (settings erode)
+  double *family_stiffness = nullptr; // mps::family_stiffness of each owned particle
+  double **defgrad = nullptr;         // material F (keep_fields only)
+  double **kirchhoff = nullptr;       // tau (keep_fields only)
+  double **coef = nullptr;            // owned and ghost
+  double *hoop = nullptr;             // axisymmetric: the radial hoop force of each owned ring
+  std::vector<char> eroded;           // owned: flagged by the last pass 1 (settings erode)
 
   // pass 1 for kinematics Kin (mps::KinematicsTable)
   template <class Kin, bool EFLAG, bool PERIODIC, bool PLASTIC>

@@ -242,6 +242,14 @@ mps_add_deck_test(NAME validation.energy.taylor_fast316.nr4 DECK ${taylor}/in.ta
 mps_add_deck_test(NAME validation.energy.coldspray.ti_ti_600 DECK ${coldspray}/in.coldspray NP 2
                   CHECK_LOG "wells of the pairs that bonded [1-9][0-9.]*; balance (0\\.99[5-9]|1\\.00[0-4])"
                   LABELS validation plastic coldspray)
+# The same scene at 0.566 mm spacing: a jet-tip particle whose updated family has 3 partners
+# nearly on a line is stiffer than the step allowed until the estimate bounds such families
+# (their stiffness index, pair_mps_elastoplastic.rst): the balance was 1.111, now 1.0020 (24,876
+# steps on 1 rank, about 45 s on the development machine). Bound 0.5 %.
+mps_add_deck_test(NAME validation.energy.coldspray.ti_ti_600.l0566 DECK ${coldspray}/in.coldspray
+                  NP 2 VARS "l0=0.566e-3" TIMEOUT 600
+                  CHECK_LOG "wells of the pairs that bonded [1-9][0-9.]*; balance (0\\.99[5-9]|1\\.00[0-4])"
+                  LABELS validation plastic coldspray)
 
 # Plane-strain Taylor strip (examples/taylor/in.strip), the deck's defaults (updated reference,
 # update 0.3, hourglass 0.2, fix mps/dt 0.5; the same with the fixed 0.08 l0/c_P): before the families' reach followed the stretch

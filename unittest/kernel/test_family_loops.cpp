@@ -78,6 +78,43 @@ TEST(FamilyLoops, TensorGatherIsExactOnAffineMotion)
   check_affine_gather(jittered(cubic_lattice(4, 4, 4, l0), 0.15, 6));
 }
 
+// The stiffness index of a family, l0^2 sum_j w^2 |A X_j|^2: unchanged by a rotation, scaled as
+// (1 / lambda^2 + 1) / 2 by an affine squeeze lambda of an isotropic 2D family (A X grows as
+// 1 / lambda along the squeeze), and far above the lattice's for a family whose partners nearly
+// line up, which no stretch of fref shows.
+TEST(FamilyLoops, FamilyStiffnessGrowsWhenTheFamilyIsSqueezedOrLinesUp)
+{
+  // particle i's index with the partners of fam and the reference positions X
+  auto index = [](const std::vector<Family<2>> &fam, const std::vector<Point<2>> &X, int i) {
+    const Cache<2> cache(fam, X);
+    std::vector<const double *> rows;
+    const auto pos = cache.positions(X, rows);
+    Mat<3> K, A;
+    double sum_w, sum_wr2;
+    mps::family_moments(cache.view(), pos, i, K, sum_w, sum_wr2);
+    Mat<2> A2;
+    EXPECT_TRUE(mps::invert(mps::in_plane(K), A2));
+    A = mps::embed(A2, 0.0);
+    return mps::family_stiffness<2>(cache.view(), pos, i, A, l0);
+  };
+  const auto lat = square_lattice(9, 9, l0);
+  const auto fam = build_families(lat.X, 2.1 * l0);
+  const int centre = 40; // (4, 4): an interior particle with a full family
+  const double q0 = index(fam, lat.X, centre);
+  EXPECT_GT(q0, 0.0);
+  Mat<2> R, S = Mat<2>::identity();
+  R.a[0][0] = R.a[1][1] = std::cos(0.3);
+  R.a[1][0] = std::sin(0.3);
+  R.a[0][1] = -R.a[1][0];
+  EXPECT_NEAR(index(fam, affine(lat, R), centre), q0, 1e-12 * q0);
+  S.a[0][0] = 0.25; // the same partners, squeezed to a quarter along x
+  EXPECT_NEAR(index(fam, affine(lat, S), centre) / q0, 0.5 * (16.0 + 1.0), 1e-9);
+  // three partners almost on a line (a jet tip of a 2D impact after reference updates)
+  const std::vector<Point<2>> tip = {
+      {{0.0, 0.0}}, {{l0, 0.0}}, {{-l0, 0.02 * l0}}, {{2 * l0, -0.01 * l0}}};
+  EXPECT_GT(index(build_families(tip, 2.1 * l0), tip, 0), 100 * q0);
+}
+
 // Random coefficients on a jittered 2D cluster: the forces sum to zero, a skipped particle is
 // left alone, and the virial sees every pair once from each end.
 template <class Pass> void check_force_pass(int ncoef, Pass &&pass)

@@ -98,6 +98,27 @@ inline void family_moments(const Fam &fam, const Pos &pos, int i, Mat<3> &K, dou
   }
 }
 
+// The stiffness index of particle i's reference family, l0^2 sum_j w_ij^2 |A_i X_ij|^2 (A_i the
+// inverse shape tensor, in the first D rows and columns): dF_i / dx_j = w_ij A_i X_ij, so this
+// sum measures how hard i's stress pulls on its partners. On a lattice it is about 1 / n; a
+// family squeezed or nearly collinear after a reference update makes it large.
+template <int D, class Fam, class Pos>
+inline double family_stiffness(const Fam &fam, const Pos &pos, int i, const Mat<3> &A, double l0)
+{
+  double s = 0.0;
+  for (int c = fam.begin(i); c < fam.end(i); c++) {
+    double X[3] = {0.0, 0.0, 0.0};
+    pos.template reference<D>(i, fam.j[c], X);
+    const double w = fam.w[c];
+    for (int a = 0; a < D; a++) {
+      double ax = 0.0;
+      for (int b = 0; b < D; b++) ax += A.a[a][b] * X[b];
+      s += w * w * ax * ax;
+    }
+  }
+  return s * l0 * l0;
+}
+
 // The reference and current vectors X_ij, x_ij of cache slot c of particle i; returns w_ij.
 template <int D, class Fam, class Pos>
 inline double bond_vectors(const Fam &fam, const Pos &pos, int i, int c, double *X, double *dx)
