@@ -124,6 +124,12 @@ static double unit_hash(tagint tag, int component)
 // lattice value l0 / c (doc/stability.md); step_factor = min(1, its ratio to min l0 / c) scales
 // every estimate. Contact is left out (bodies are apart or just touching at setup); held
 // particles (keyword fixed) and detached ones do not move.
+double MPSStepEstimator::take_family_reference(double local_q)
+{
+  MPI_Allreduce(&local_q, &family_ref, 1, MPI_DOUBLE, MPI_MAX, world);
+  return family_ref;
+}
+
 void MPSStepEstimator::measure(const std::function<void()> &evaluate,
                                const std::function<bool(int)> &moving)
 {

@@ -65,9 +65,10 @@ class MPSStepEstimator : protected Pointers {
   // kept with the key of the settings and materials it was measured for (restart files keep
   // both: FixMPSReference), and measured again only for another key.
   bool measured() const { return step_factor >= 0.0; }
-  void adopt(double factor)
+  void adopt(double factor, double family_reference)
   {
     step_factor = factor;
+    family_ref = family_reference;
     measured_limit = -1.0;
   }
   void measure(const std::function<void()> &evaluate, const std::function<bool(int)> &moving);
@@ -77,7 +78,8 @@ class MPSStepEstimator : protected Pointers {
   // the largest stiffness index of the families (mps::family_stiffness) the step factor was
   // measured on (kept with it; <= 0: none)
   double family_reference() const { return family_ref; }
-  void set_family_reference(double q) { family_ref = q; }
+  // at the measurement: the largest over the ranks of the owned families' largest q (collective)
+  double take_family_reference(double local_q);
   // the measured 2 / omega_max itself (-1: not measured in this pair style, e.g. adopted from a
   // restart file)
   const double *linear_limit() const { return &measured_limit; }

@@ -297,12 +297,8 @@ void PairMPSElastoplastic::init_style()
   // the step factor measured for these settings and materials is kept (also in restart files)
   const uint64_t key = set.key(*materials, type_material, type_spacing, atom->ntypes);
   if (!(estimator.measured() && key == step_key)) {
-    if (fixref->step_factor >= 0.0 && fixref->step_key == key) {
-      estimator.adopt(fixref->step_factor);
-      estimator.set_family_reference(fixref->family_reference);
-    } else {
-      estimator.adopt(-1.0);
-    }
+    const bool kept = fixref->step_factor >= 0.0 && fixref->step_key == key;
+    estimator.adopt(kept ? fixref->step_factor : -1.0, kept ? fixref->family_reference : -1.0);
   }
   step_key = key;
   flight->init(set.skip_free_flight, body_map.get(), fixref, type_spacing, axis);
@@ -488,10 +484,7 @@ void PairMPSElastoplastic::compute(int eflag, int vflag)
     kept_generation = -1; // the coefficients are those of displaced particles
     fixref->step_factor = estimator.step_scale();
     fixref->step_key = step_key;
-    double q = form->largest_family_stiffness(), qmax = 0.0; // what the step factor covers
-    MPI_Allreduce(&q, &qmax, 1, MPI_DOUBLE, MPI_MAX, world);
-    estimator.set_family_reference(qmax);
-    fixref->family_reference = qmax;
+    fixref->family_reference = estimator.take_family_reference(form->largest_family_stiffness());
     ev_init(eflag, vflag);
   }
 

@@ -4,7 +4,8 @@
 # (3D, real size), each with -var update 0 (the decks' fixed step) and with -var update U
 # (default 0.3) -var adapt 0.5 (fix mps/dt), at two resolutions, side by side: outcome,
 # coefficient of restitution, flattening ratio, jet length, crater depth, the particle's and
-# the substrate's largest plastic strain and temperature, and the wall time.
+# the substrate's largest plastic strain and temperature, the energy balance (the decks' "MPS
+# energy" line) and the wall time.
 #
 # Usage: bench/accuracy/coldspray_update.sh [--lmp PATH] [--np N] [--update U] [--report]
 #                                            [SCENE]...
@@ -90,7 +91,7 @@ for log in sorted(glob.glob(os.path.join(sys.argv[1], '*', 'log.lammps'))):
     out = g(r'^MPS coldspray\S* .*?: (adhered|rebounded)')
     if not out:
         err = g(r'^(ERROR.*)')
-        rows.append((dim, case, int(v), res, u, (err or 'no result')[:80], '', '', '', '', '', '', '', '', '', wall))
+        rows.append((dim, case, int(v), res, u, (err or 'no result')[:80], '', '', '', '', '', '', '', '', '', wall, ''))
         continue
     unit = 'mm' if dim == '2d' else 'um'
     rows.append((dim, case, int(v), res, u, out, g(r'coefficient of restitution ([-\d.]+)'),
@@ -98,13 +99,14 @@ for log in sorted(glob.glob(os.path.join(sys.argv[1], '*', 'log.lammps'))):
                  g(r'crater depth ([-\d.]+) ' + unit),
                  g(r'max plastic strain particle ([\d.]+)'), g(r'substrate ([\d.]+); max temperature'),
                  g(r'max temperature particle ([\d.]+) K'), g(r'K substrate ([\d.]+) K'),
-                 g(r'reference updates (\d+)') or g(r'^\s*\d+\s.*\s(\d+)\s*$'), wall))
+                 g(r'reference updates (\d+)') or g(r'^\s*\d+\s.*\s(\d+)\s*$'), wall,
+                 g(r'balance ([\d.]+) of the initial')))
 rows.sort(key=lambda r: (r[0], r[1], r[2], float(r[3]) if r[0] == '2d' else -float(r[3]), float(r[4])))
-print('| scene | resolution | update | outcome | restitution | flattening | jet | crater | eps_p particle | eps_p substrate | T particle (K) | T substrate (K) | wall (s) |')
-print('|---|---|---|---|---|---|---|---|---|---|---|---|---|')
+print('| scene | resolution | update | outcome | restitution | flattening | jet | crater | eps_p particle | eps_p substrate | T particle (K) | T substrate (K) | energy balance | wall (s) |')
+print('|---|---|---|---|---|---|---|---|---|---|---|---|---|---|')
 for r in rows:
     dim, case, v, res, u = r[:5]
     unit = 'mm' if dim == '2d' else 'um'
     resl = f'l0 {float(res)*1e3:g} mm' if dim == '2d' else f'{res} across'
-    print(f'| {dim} {case} {v} m/s | {resl} | {u} | {r[5]} | {r[6]} | {r[7]} | {r[8]} {unit if r[8] else ""} | {r[9]} {unit if r[9] else ""} | {r[10]} | {r[11]} | {r[12]} | {r[13]} | {r[15]} |')
+    print(f'| {dim} {case} {v} m/s | {resl} | {u} | {r[5]} | {r[6]} | {r[7]} | {r[8]} {unit if r[8] else ""} | {r[9]} {unit if r[9] else ""} | {r[10]} | {r[11]} | {r[12]} | {r[13]} | {r[16]} | {r[15]} |')
 EOF
