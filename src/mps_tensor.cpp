@@ -301,10 +301,11 @@ MPSPassReport MPSTensor::particle_pass(const MPSPass &pass)
       const double *q0 = model.ref->family_q0;
       const double q_ok = q0 ? std::max(q0[i], estimator.family_reference()) : 0.0;
       if (q_ok > 0.0 && family_stiffness[i] > q_ok)
-        limit.offer_stretch(scale, speed,
-                            std::sqrt(q_ok / family_stiffness[i] *
-                                      mps::smallest_eigenvalue(mps::right_cauchy_green(F))),
-                            tag[i]);
+        limit.offer_stretch(
+            scale, speed,
+            std::sqrt(q_ok / family_stiffness[i] *
+                      std::max(0.0, mps::smallest_eigenvalue(mps::right_cauchy_green(F)))),
+            tag[i]);
     }
 
     const auto c = mps::tensor_coefficients<D>(F, P, A, volume[i], hg_stiffness[i]);
