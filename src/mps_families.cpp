@@ -18,6 +18,7 @@
 #include "error.h"
 #include "math_extra.h"
 #include "memory.h"
+#include "my_page.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "update.h"
@@ -73,14 +74,15 @@ bool MPSFamilies::periodic() const
   return domain->xperiodic || domain->yperiodic || domain->zperiodic;
 }
 
-template <bool PERIODIC, bool AXIS> mps::Positions<PERIODIC, AXIS> MPSFamilies::positions() const
+template <bool PERIODIC, bool AXIS>
+mps::Positions<PERIODIC, AXIS, true> MPSFamilies::positions() const
 {
   return {atom->x, ref->x0, domain->periodicity, ref->prd0};
 }
-template mps::Positions<true> MPSFamilies::positions<true>() const;
-template mps::Positions<false> MPSFamilies::positions<false>() const;
-template mps::Positions<true, true> MPSFamilies::positions<true, true>() const;
-template mps::Positions<false, true> MPSFamilies::positions<false, true>() const;
+template mps::Positions<true, false, true> MPSFamilies::positions<true>() const;
+template mps::Positions<false, false, true> MPSFamilies::positions<false>() const;
+template mps::Positions<true, true, true> MPSFamilies::positions<true, true>() const;
+template mps::Positions<false, true, true> MPSFamilies::positions<false, true>() const;
 
 void MPSFamilies::build(bool newborn)
 {
@@ -114,6 +116,7 @@ void MPSFamilies::build(bool newborn)
     }
     offsets[i + 1] = static_cast<int>(ids.size());
   }
+  release_list_pages();
   ref->build(offsets, ids, newborn);
   tagint bad = 0;
   for (int i = 0; i < nlocal; i++)
@@ -306,6 +309,19 @@ void MPSFamilies::mark_frozen()
     for (int c = offset[i]; c < offset[i + 1]; c++)
       if (!(mask[mps::partner_of(partner[c])] & bit)) frozen_flags[i] = 1;
   }
+}
+
+// The family list is read only by build: its pages (4 B per pair within re + skin, as many
+// entries as the families themselves) go back before the families are stored, so that the two
+// never coexist: -400 B per particle at 122 partners (doc/performance.md). Only pages the list
+// owns: not when it copies another list, nor when another list copies it.
+void MPSFamilies::release_list_pages()
+{
+  if (!list_family->ipage || (list_family->copy && !list_family->trim)) return;
+  for (int l = 0; l < neighbor->nlist; l++)
+    if (neighbor->lists[l] != list_family && neighbor->lists[l]->listcopy == list_family) return;
+  for (int t = 0; t < comm->nthreads; t++)
+    list_family->ipage[t].init(list_family->oneatom, list_family->pgsize);
 }
 
 // local index of each partner (closest image) from the partner IDs, dropping bonds stretched

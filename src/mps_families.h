@@ -95,7 +95,9 @@ class MPSFamilies : protected Pointers {
   mps::FamilyView<float> view() const { return {offset, partner, weight, length}; }
   bool periodic() const;
   bool axis() const { return cfg.axis; }
-  template <bool PERIODIC, bool AXIS = false> mps::Positions<PERIODIC, AXIS> positions() const;
+  // atom->x, x0 and the coefficient rows are contiguous (LAMMPS's 2D arrays)
+  template <bool PERIODIC, bool AXIS = false>
+  mps::Positions<PERIODIC, AXIS, true> positions() const;
   // body(positions) with the periodicity of the box and the mirror axis as template arguments
   template <class Body> void with_positions(Body &&body) const
   {
@@ -146,6 +148,7 @@ class MPSFamilies : protected Pointers {
   std::vector<char> fref_invertible;
 
   void map();
+  void release_list_pages();
   void check_ghost_molecules();
   int geometry(MPSFormulation &formulation);
   double initial_distance(int i, int code, const double *dx) const;
