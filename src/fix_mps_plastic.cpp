@@ -154,7 +154,9 @@ void FixMPSPlastic::init()
   }
 }
 
-// temperature v_name: atoms without a temperature yet take the atom-style variable's value
+// temperature v_name: atoms without a temperature yet take the atom-style variable's value; a
+// value of 0 leaves the atom at its material's reference temperature (set_temperature), so that
+// one group can be set apart (a preheated particle on a substrate at room temperature)
 void FixMPSPlastic::temperature_from_variable()
 {
   const int ivar = input->variable->find(temperature_variable.c_str());
@@ -169,7 +171,7 @@ void FixMPSPlastic::temperature_from_variable()
   input->variable->compute_atom(ivar, 0, T.data(), 1, 0);
   int bad = 0;
   for (int i = 0; i < nlocal; i++) {
-    if (state[i][mps::plastic::temperature] >= 0.0) continue;
+    if (state[i][mps::plastic::temperature] >= 0.0 || T[i] == 0.0) continue;
     if (!(T[i] > 0.0)) {
       bad = 1;
       continue;
@@ -180,7 +182,9 @@ void FixMPSPlastic::temperature_from_variable()
   int anybad = 0;
   MPI_Allreduce(&bad, &anybad, 1, MPI_INT, MPI_MAX, world);
   if (anybad)
-    error->all(FLERR, "fix mps/plastic temperature: variable {} is not > 0 K for some atom",
+    error->all(FLERR,
+               "fix mps/plastic temperature: variable {} is negative or not a number for some "
+               "atom (0 K leaves an atom at its material's reference temperature)",
                temperature_variable);
 }
 

@@ -3,7 +3,8 @@
 # adhered) of a cold-spray deck, two impact speeds per round run side by side (one rank each),
 # with the paper's eq. 7 (Schmidt et al. 2006) from the material file beside it:
 #   V_crit = sqrt(F1 4 sigma_TS (1 - (T_i - T_R)/(T_m - T_R)) / rho + F2 c_p (T_m - T_i)),
-#   F1 = 1.2, F2 = 0.3, T_i = T_R = the material's reference temperature (the deck's state).
+#   F1 = 1.2, F2 = 0.3, T_R the material's reference temperature, T_i the particle's initial
+#   temperature (-var Tp T of the axisymmetric deck; else T_R).
 # Usage: tools/vcrit.sh [--3d | --axi] [--case CASE] [--lo 100] [--hi 1000] [--tol 25] [--jobs 2]
 #                       [--lmp PATH] [--plugin PATH] [-- extra lmp -var pairs]
 #   2D (examples/coldspray/in.coldspray, the paper's 20 mm scenes): cases ti_ti, cu_cu, cu_steel;
@@ -65,15 +66,20 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-# eq. 7 from the particle's material block
-awk -v mat="$pmat" '
+# eq. 7 from the particle's material block, at the particle's initial temperature (-var Tp T,
+# else the material's reference temperature)
+Tp=0
+for ((k = 0; k + 2 < ${#extra[@]}; k++)); do
+  [ "${extra[k]}" = -var ] && [ "${extra[k + 1]}" = Tp ] && Tp=${extra[k + 2]}
+done
+awk -v mat="$pmat" -v Tp="$Tp" '
   $1 == "material" { inside = ($2 == mat) }
   inside && $1 == "density" { rho = $2 } inside && $1 == "specific_heat" { cp = $2 }
   inside && $1 == "melting_temperature" { Tm = $2 } inside && $1 == "tensile_strength" { ts = $2 }
   inside && $1 == "reference_temperature" { Tr = $2 }
   END {
-    Ti = Tr; mech = 1.2 * 4 * ts * (1 - (Ti - Tr) / (Tm - Tr)) / rho; therm = 0.3 * cp * (Tm - Ti)
-    printf "eq. 7 (%s): sigma_TS %.4g Pa, rho %.4g kg/m3, c_p %.4g J/(kg K), T_m %.4g K, T_i = T_R %.4g K\n", mat, ts, rho, cp, Tm, Tr
+    Ti = Tp > 0 ? Tp : Tr; mech = 1.2 * 4 * ts * (1 - (Ti - Tr) / (Tm - Tr)) / rho; therm = 0.3 * cp * (Tm - Ti)
+    printf "eq. 7 (%s): sigma_TS %.4g Pa, rho %.4g kg/m3, c_p %.4g J/(kg K), T_m %.4g K, T_R %.4g K, T_i %.4g K\n", mat, ts, rho, cp, Tm, Tr, Ti
     printf "eq. 7: mechanical term %.1f m/s, thermal term %.1f m/s, V_crit %.1f m/s\n", sqrt(mech), sqrt(therm), sqrt(mech + therm)
   }' "$here/potentials/$pfile"
 echo "deck: ${deck#"$here"/} -var case $case ${pins[*]} ${extra[*]}"

@@ -55,7 +55,8 @@ run_one() {
      -var time "$time" -var update 0 -var adapt 0 -log log.lammps > screen.log 2>&1) || {
     echo "run.sh: run n=$n np=$np failed, see $dir/screen.log" >&2; return 1; }
   local atoms loop steps
-  read -r loop steps atoms < <(awk '/^Loop time of/{print $4, $9, $12}' "$dir/log.lammps" | tail -1)
+  # the timed run: the first with steps (the deck ends with a run 0 for its report)
+  read -r loop steps atoms < <(awk '/^Loop time of/ && $9 > 0 {print $4, $9, $12}' "$dir/log.lammps" | head -1)
   echo "$atoms $loop $steps $(tail -1 "$dir/rss.txt") $load"
 }
 
@@ -88,7 +89,7 @@ speedup=$(awk -v a="$m1" -v b="$m2" 'BEGIN{printf "%.2f", a/b}')
 
 report="# Scaling: 3D cold-spray impact (in.coldspray3d, Cu/Cu 600 m/s)
 
-$(date -u '+%d %b %Y'), $(nproc) cores, $(uname -m); command: bench/scaling/run.sh$( [ $QUICK = 1 ] && echo ' --quick' || true)
+$(date -u '+%d %b %Y'), $(getconf _NPROCESSORS_ONLN) cores, $(uname -m); command: bench/scaling/run.sh$( [ $QUICK = 1 ] && echo ' --quick' || true)
 
 $table
 

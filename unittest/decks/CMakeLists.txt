@@ -116,6 +116,21 @@ foreach(np 1 2 4)
                     CHECK_LOG "MPS CHECK PASS coldspray_axi adhered" LABELS validation coldspray)
 endforeach()
 
+# A dissimilar pair and a preheated particle (in.coldspray_axi -var substrate, -var Tp): a copper
+# particle at 500 K flying at an aluminium substrate at its reference temperature (293 K in
+# aluminium.mps), n = 8, the first 5 ns (before contact, which starts after l0 / v = 6.25 ns):
+# the substrate takes the aluminium block and the name of the pair, and the temperatures are
+# exactly those set (the particle's) and the material's (the substrate's).
+foreach(np 1 2)
+  mps_add_deck_test(NAME decks.coldspray_axi.cu_on_al_preheated.np${np}
+                    DECK ${coldspray}/in.coldspray_axi NP ${np}
+                    VARS "case=cu_cu;substrate=al_al;Tp=500;v=500;d=25e-6;n=8;time=5e-9"
+                    CHECK_LOG "type 2 body 2 material Al_1100"
+                              "MPS coldspray_axi Cu_OFHC/Al_1100 v 500 m/s n 8"
+                              "max temperature particle 500[.]0 K substrate 293[.]0 K"
+                    LABELS decks coldspray)
+endforeach()
+
 # The predicted critical velocity of a 25 um OFHC copper sphere on copper at n = 8 (issue 17,
 # doc/coldspray.md "Predicting bonding"): tools/vcrit.sh --3d brackets it at 560-583 m/s, inside
 # the measured 550-570 m/s (Assadi et al. 2003). The deck's defaults (instability criterion,

@@ -171,7 +171,8 @@ TEST_F(MPSHeatBonding, TemperatureVariable)
                       command("run 0"));
   command("variable T1 atom 4-x/" + std::to_string(L0)); // negative right of x = 4 L0
   command("fix plast all mps/plastic temperature v_T1");
-  EXPECT_LAMMPS_ERROR("fix mps/plastic temperature: variable T1 is not > 0 K for some atom",
+  EXPECT_LAMMPS_ERROR("fix mps/plastic temperature: variable T1 is negative or not a number for "
+                      "some atom \\(0 K leaves an atom at its material's reference temperature\\)",
                       command("run 0"));
   command("variable T2 atom 300+x/" + std::to_string(L0));
   command("fix plast all mps/plastic temperature v_T2");
@@ -180,6 +181,16 @@ TEST_F(MPSHeatBonding, TemperatureVariable)
   commands({"variable dT atom abs(f_plast[2]-v_T2)", "compute dT all reduce max v_dT",
             "thermo_style custom step c_dT", "run 0"});
   EXPECT_EQ(lmp->input->variable->compute_equal("c_dT"), 0.0);
+  // 0 leaves an atom at its material's reference temperature (copper: 298 K): the left half
+  // preheated to 500 K, the right half as the material file says
+  command("variable T3 atom (x<3*" + std::to_string(L0) + ")*500");
+  command("fix plast all mps/plastic temperature v_T3");
+  commands({"variable hot atom (x<3*" + std::to_string(L0) + ")*abs(f_plast[2]-500)",
+            "variable cold atom (x>=3*" + std::to_string(L0) + ")*abs(f_plast[2]-298)",
+            "compute hot all reduce max v_hot", "compute cold all reduce max v_cold",
+            "thermo_style custom step c_hot c_cold", "run 0"});
+  EXPECT_EQ(lmp->input->variable->compute_equal("c_hot"), 0.0);
+  EXPECT_EQ(lmp->input->variable->compute_equal("c_cold"), 0.0);
 }
 
 // A pair that bonds takes the cohesive well -F R / 2 into the potential energy at once, with no
