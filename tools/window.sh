@@ -67,7 +67,8 @@ set output "$out/window.png"
 set xlabel "particle temperature (K)"
 set ylabel "critical velocity (m/s)"
 set key top right
-set title "$case, d = $d m, n = $n (axisymmetric, tools/vcrit.sh --axi)"
+set offsets 50, 50, 20, 20
+set title "$case, d = $d m, n = $n (axisymmetric, tools/vcrit.sh --axi)" noenhanced
 plot "$dat" using 1:(\$2 > 0 ? (\$2+\$3)/2 : 1/0):2:3 with yerrorbars pt 7 title "simulated (bracket)", \
      "$dat" using 1:4 with linespoints dt 2 title "eq. 7 (Schmidt et al. 2006)"
 EOF

@@ -59,7 +59,7 @@ if [ "$only" != size ]; then
   bisect pair_cu_on_cu cu_cu cu_cu 25e-6 150 800
   bisect pair_al_on_al al_al al_al 25e-6 100 800
   bisect pair_cu_on_al cu_cu al_al 25e-6 100 900
-  bisect pair_al_on_cu al_al cu_cu 25e-6 100 900
+  bisect pair_al_on_cu al_al cu_cu 25e-6 100 700
   echo "pairs, d = 25 um, n = $n:"
   printf '| particle on substrate | V_crit (m/s) | cost (core-s) |\n|---|---|---|\n'
   for p in cu_on_cu al_on_al cu_on_al al_on_cu; do
