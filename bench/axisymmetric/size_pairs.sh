@@ -6,15 +6,18 @@
 #   pairs: copper on aluminium and aluminium on copper (-var substrate), beside the like pairs.
 # One table per run in bench/axisymmetric/out/size_pairs/n<N>/ (a table that holds its result
 # is not run again); the summary goes to stdout.
-#   bench/axisymmetric/size_pairs.sh [--n 16] [--lmp PATH] [--plugin PATH] [--only size|pairs]
-#       [--report] [-- extra lmp -var pairs]
+#   bench/axisymmetric/size_pairs.sh [--n 16] [--hi 800] [--lmp PATH] [--plugin PATH]
+#       [--only size|pairs] [--report] [-- extra lmp -var pairs]
+# --hi: the upper end of every bracket (at n >= 24 a run far above V_crit can crush a jet particle
+# until fix mps/dt's floor stops it: 650 is above every copper and aluminium bracket there).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
-n=16 only='' report=no opts=() extra=()
+n=16 hi=800 only='' report=no opts=() extra=()
 while [ $# -gt 0 ]; do
   case $1 in
     --n) n=$2; shift 2 ;;
+    --hi) hi=$2; shift 2 ;;
     --only) only=$2; shift 2 ;;
     --lmp | --plugin) opts+=("$1" "$2"); shift 2 ;;
     --report) report=yes; shift ;;
@@ -24,11 +27,12 @@ while [ $# -gt 0 ]; do
 done
 out=$here/out/size_pairs/n$n
 mkdir -p "$out"
-bisect() { # table case substrate d lo hi
-  local f=$out/$1.txt
+bisect() { # table case substrate d lo hi (hi: at most --hi)
+  local f=$out/$1.txt top=$6
+  [ "$top" -gt "$hi" ] && top=$hi
   [ $report = yes ] && return 0
   grep -qs "simulated V_crit" "$f" && return 0
-  "$root/tools/vcrit.sh" --axi --case "$2" --lo "$5" --hi "$6" --tol 8 "${opts[@]}" -- \
+  "$root/tools/vcrit.sh" --axi --case "$2" --lo "$5" --hi "$top" --tol 8 "${opts[@]}" -- \
     -var d "$4" -var n "$n" -var substrate "$3" "${extra[@]}" > "$f" 2>&1 || true
 }
 bracket() { # table -> "lo hi" or "- -"
