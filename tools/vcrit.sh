@@ -6,7 +6,12 @@
 #   F1 = 1.2, F2 = 0.3, T_R the material's reference temperature, T_i the particle's initial
 #   temperature (-var Tp T of the axisymmetric deck; else T_R).
 # Usage: tools/vcrit.sh [--3d | --axi] [--case CASE] [--lo 100] [--hi 1000] [--tol 25] [--jobs 2]
-#                       [--lmp PATH] [--plugin PATH] [-- extra lmp -var pairs]
+#                       [--scan K] [--lmp PATH] [--plugin PATH] [-- extra lmp -var pairs]
+#   --scan K: first run K speeds evenly spaced from lo to hi, then bisect between the fastest
+#     rebound below the slowest adhesion and that adhesion (the lower edge, where the outcome
+#     is not monotonic in the speed: a band that adheres below one that rebounds).
+# The end says whether the outcomes of all runs were monotonic in the speed, and if not, which
+# rebounds lie above which adhesion: the bracket is then one edge of several.
 #   2D (examples/coldspray/in.coldspray, the paper's 20 mm scenes): cases ti_ti, cu_cu, cu_steel;
 #     the runs are total Lagrangian with the deck's fixed step (-var update 0 -var adapt 0), the
 #     path the bonding strains of doc/coldspray.md were calibrated on.
@@ -22,7 +27,7 @@
 # the end prints the bracket, the runs at its two ends, and the cost (wall and core seconds).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
-case='' lo=100 hi=1000 tol=25 jobs=2 three=no axi=no
+case='' lo=100 hi=1000 tol=25 jobs=2 three=no axi=no scan=0
 lmp=${LMP:-$(sed -n 's/^LAMMPS_EXECUTABLE:FILEPATH=//p' "$here/build/CMakeCache.txt" 2>/dev/null || true)}
 plugin=$here/build/mpsplugin.so
 extra=()
@@ -35,6 +40,7 @@ while [ $# -gt 0 ]; do
     --hi) hi=$2 ;;
     --tol) tol=$2 ;;
     --jobs) jobs=$2 ;;
+    --scan) scan=$2 ;;
     --lmp) lmp=$2 ;;
     --plugin) plugin=$2 ;;
     --) shift; extra=("$@"); break ;;
@@ -117,11 +123,27 @@ header() {
 
 header
 declare -A seen
-for v in $lo $hi; do
-  run "$v" & [ "$jobs" -gt 1 ] || wait
+speeds=("$lo" "$hi")
+if [ "$scan" -gt 2 ]; then
+  speeds=()
+  for ((k = 0; k < scan; k++)); do speeds+=($((lo + k * (hi - lo) / (scan - 1)))); done
+fi
+for ((k = 0; k < ${#speeds[@]}; k += jobs)); do
+  for v in "${speeds[@]:k:jobs}"; do run "$v" & done
+  wait
 done
-wait
-for v in $lo $hi; do seen[$v]=$(outcome "$v"); report "$v"; done
+for v in "${speeds[@]}"; do seen[$v]=$(outcome "$v"); report "$v"; done
+if [ "$scan" -gt 2 ]; then
+  # the lower edge: the slowest adhesion, and the fastest rebound below it
+  first=''
+  for v in "${speeds[@]}"; do [ -z "$first" ] && [ "${seen[$v]}" = adhered ] && first=$v; done
+  below=''
+  for v in "${speeds[@]}"; do [ -n "$first" ] && [ "$v" -lt "$first" ] && [ "${seen[$v]}" = rebounded ] && below=$v; done
+  [ -n "$first" ] && [ -n "$below" ] \
+    || { echo "vcrit: no bracket in the scan of $scan speeds from $lo to $hi m/s"; exit 1; }
+  lo=$below hi=$first
+  echo "vcrit: scan of $scan speeds: bracket $lo - $hi m/s" >&2
+fi
 [ "${seen[$lo]}" = rebounded ] && [ "${seen[$hi]}" = adhered ] \
   || { echo "vcrit: no bracket: $lo m/s ${seen[$lo]}, $hi m/s ${seen[$hi]}"; exit 1; }
 while [ $((hi - lo)) -gt "$tol" ]; do
@@ -145,4 +167,10 @@ header
 report $lo
 report $hi
 cat "$work"/v*/wall | awk -v j="$jobs" '{ s += $1 } END { printf "cost: %d runs, %.0f core-seconds (one rank each, %d side by side)\n", NR, s, j }'
+# monotonic: no rebound above an adhesion among all runs
+for d in "$work"/v*; do v=${d##*/v}; echo "$v $(outcome "$v")"; done | sort -n | awk '
+  $2 == "adhered" && first == "" { first = $1 }
+  $2 == "rebounded" && first != "" { late = late " " $1 }
+  END { if (late == "") print "outcomes monotonic in the speed over all runs"
+        else printf "outcomes NOT monotonic in the speed: rebounded at%s m/s, above the slowest adhesion at %s m/s (the bracket is one edge of several; --scan finds the lowest)\n", late, first }'
 echo "simulated V_crit ($case): between $lo and $hi m/s, about $(( (lo + hi) / 2 )) m/s"

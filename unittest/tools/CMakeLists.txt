@@ -234,3 +234,15 @@ coating_test(no_criterion 2 EXPECT "ERROR: --bonded NAME or --exit Z is required
              ARGS --spacing 1 --top 3 coating_slab.dump)
 coating_test(arrived_too_few 2 EXPECT "ERROR: --arrived 1 is less than the 2 bodies deposited"
              ARGS ${coating_args} --arrived 1 coating_rough.dump)
+
+# tools/vcrit.sh --scan on the axisymmetric deck at its coarsest useful resolution (25 um copper,
+# n = 8, runs of about a second): the scan of 4 speeds from 200 to 800 m/s must find a bracket,
+# bisect it to 100 m/s and say whether the outcomes were monotonic in the speed.
+add_test(NAME tools.vcrit.scan
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tools/isolate.sh
+                 bash ${PROJECT_SOURCE_DIR}/tools/vcrit.sh --axi --case cu_cu --lo 200 --hi 800
+                 --tol 100 --scan 4 --jobs 1 --lmp ${LAMMPS_EXECUTABLE}
+                 --plugin $<TARGET_FILE:mpsplugin> -- -var d 25e-6 -var n 8)
+set_tests_properties(tools.vcrit.scan PROPERTIES LABELS "tools;coldspray" TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION
+                     "outcomes (NOT )?monotonic in the speed[^\n]*\nsimulated V_crit \\(cu_cu\\): between [0-9]+ and [0-9]+ m/s")
