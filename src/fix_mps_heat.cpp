@@ -104,6 +104,25 @@ void FixMPSHeat::init()
   auto *req = neighbor->add_request(this, NeighConst::REQ_FULL);
   req->set_cutoff(cutoff);
   built_at = -1;
+  constants_stale = true;
+}
+
+void FixMPSHeat::refresh_pair_constants()
+{
+  const int ntypes = atom->ntypes;
+  pair_constants.assign((ntypes + 1) * (ntypes + 1), PairConstants{0.0, 0.0, 0.0, 0.0, 0.0});
+  for (int ti = 1; ti <= ntypes; ti++)
+    for (int tj = 1; tj <= ntypes; tj++) {
+      auto &c = pair_constants[ti * (ntypes + 1) + tj];
+      c.re_same = pair->family_radius(ti, tj);
+      c.re_cross = 0.5 * (pair->family_radius(ti, ti) + pair->family_radius(tj, tj));
+      if (static_cast<int>(n0.size()) > std::max(ti, tj)) {
+        c.n = 0.5 * (n0[ti] + n0[tj]);
+        c.lambda = 0.5 * (lambda[ti] + lambda[tj]);
+      }
+      c.k = mps::series_conductivity(conductivity[ti], conductivity[tj]);
+    }
+  constants_stale = false;
 }
 
 void FixMPSHeat::init_list(int, NeighList *ptr)
@@ -158,6 +177,7 @@ void FixMPSHeat::measure_density()
     const double mine = local[t].n0 == n0[t] ? local[t].lambda : 0.0;
     MPI_Allreduce(&mine, &lambda[t], 1, MPI_DOUBLE, MPI_MAX, world);
   }
+  constants_stale = true;
 }
 
 // the partners of each owned atom in atom-ID order, from the current neighbour list
@@ -187,17 +207,16 @@ void FixMPSHeat::find_partners()
 double FixMPSHeat::pair_conductance(int i, int j, double r2) const
 {
   const int ti = atom->type[i], tj = atom->type[j];
-  const double *volume = pair->particle_volumes();
+  const PairConstants &p = pair_constants[ti * (atom->ntypes + 1) + tj];
   const int dim = domain->dimension;
   const double r = std::sqrt(r2);
   const bool same = pair->bodies().same(i, j);
-  const double re = same ? pair->family_radius(ti, tj)
-                         : 0.5 * (pair->family_radius(ti, ti) + pair->family_radius(tj, tj));
+  const double re = same ? p.re_same : p.re_cross;
   if (r >= re) return 0.0;
   const double w = mps::conduction_weight(r, re);
-  const double V = 0.5 * (volume[i] + volume[j]), n = 0.5 * (n0[ti] + n0[tj]);
-  const double lam = 0.5 * (lambda[ti] + lambda[tj]);
-  const double k = mps::series_conductivity(conductivity[ti], conductivity[tj]);
+  const double V = 0.5 * (volume_now[i] + volume_now[j]), n = p.n;
+  const double lam = p.lambda;
+  const double k = p.k;
   if (same) return mps::conductance(k, w, V, n, lam, dim);
   const MPSContact *contact = pair->contact();
   if (!contact) return 0.0;
@@ -249,6 +268,8 @@ void FixMPSHeat::forward(const MPSChannel &channel)
 void FixMPSHeat::post_force(int)
 {
   if (built_at != neighbor->lastcall) find_partners();
+  if (constants_stale) refresh_pair_constants();
+  volume_now = pair->particle_volumes();
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask, *type = atom->type;
   const tagint *tag = atom->tag;
@@ -374,6 +395,7 @@ void FixMPSHeat::restart(char *buf)
   const int n = static_cast<int>(list_[m++]);
   n0.assign(list_ + m, list_ + m + n);
   lambda.assign(list_ + m + n, list_ + m + 2 * n);
+  constants_stale = true;
 }
 
 double FixMPSHeat::memory_usage()

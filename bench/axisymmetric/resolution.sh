@@ -81,16 +81,19 @@ for c in $cases; do
 done
 [ ${#plots[@]} -gt 0 ] || exit 0
 gnuplot <<GP
-set terminal pngcairo size 900,600 noenhanced
+set terminal pngcairo size 900,680 noenhanced
 set output "$root/doc/figures/vcrit_resolution.png"
 set xlabel "particle spacing d/n (um)"
 set ylabel "V_crit (m/s), bracket"
-set key outside right
+set key below
 set grid
 set xrange [0:1.7]
 # the measured Cu/Cu band at 20-25 um (550-590 m/s, doc/coldspray.md)
 set object 1 rect from graph 0, first 550 to graph 1, first 590 fc rgb "#dddddd" fs solid 1.0 behind
 set label 1 "Cu/Cu measured" at graph 0.02, first 570
+# and the CP-Ti band (650-900 m/s)
+set object 2 rect from graph 0, first 650 to graph 1, first 900 fc rgb "#eeeeff" fs solid 1.0 behind
+set label 2 "CP-Ti measured" at graph 0.02, first 880
 plot $(IFS=,; echo "${plots[*]}")
 GP
 echo "wrote doc/figures/vcrit_resolution.png"
