@@ -74,8 +74,8 @@ class FixMPSHeat : public Fix {
   void measure_density();
   void measure_touch();
   double pair_conductance(int i, int j, double r2) const;
-  // per type pair, the constants of pair_conductance, computed once (the same values it used
-  // to compute per pair: 29 % of a deposition run's instructions were spent there)
+  // per type pair, the constants of pair_conductance, computed once: the values it computed per
+  // pair and step (the fix takes 29 % of a deposition run's instructions, this function 19 %)
   struct PairConstants {
     double re_same, re_cross; // family radius within a body, and the mean across bodies
     double n, lambda, k;      // mean n0 and lambda, series conductivity
