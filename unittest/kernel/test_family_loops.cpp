@@ -72,6 +72,40 @@ template <int D> void check_affine_gather(const Lattice<D> &lat)
   }
 }
 
+// The pair style's positions find a partner's row from the first (LAMMPS's 2D arrays are one
+// block); on a contiguous block they give the same vectors, bit for bit, as the row pointers,
+// the mirror image and the minimum image included.
+TEST(FamilyLoops, ContiguousRowsGiveTheSameVectorsAsRowPointers)
+{
+  const double L = 10 * l0;
+  std::vector<double> x0 = {0.5 * l0, 1.0 * l0, 0.0,      9.5 * l0, 0.2 * l0,
+                            0.3 * l0, 2.0 * l0, 3.0 * l0, 0.1 * l0};
+  std::vector<double> x = x0;
+  for (auto &c : x) c *= 1.01;
+  const double *rows0[3] = {&x0[0], &x0[3], &x0[6]}, *rows[3] = {&x[0], &x[3], &x[6]};
+  const int periodic[3] = {1, 0, 0};
+  const double prd0[3] = {L, L, L};
+  const mps::Positions<true, true> by_pointer{rows, rows0, periodic, prd0};
+  const mps::Positions<true, true, true> by_block{rows, rows0, periodic, prd0};
+  for (int code : {1, 2, ~1, ~2, ~0}) {
+    double X[3], Y[3], dx[3], dy[3];
+    by_pointer.reference<3>(0, code, X);
+    by_block.reference<3>(0, code, Y);
+    by_pointer.current<3>(0, code, dx);
+    by_block.current<3>(0, code, dy);
+    for (int a = 0; a < 3; a++) {
+      EXPECT_EQ(X[a], Y[a]) << "code " << code << " component " << a;
+      EXPECT_EQ(dx[a], dy[a]) << "code " << code << " component " << a;
+    }
+  }
+  // and the coefficient rows of the force loop
+  const double coef[2][10] = {{1, 2, 3, 4, 5, 6, 7, 8, 9, 10},
+                              {11, 12, 13, 14, 15, 16, 17, 18, 19, 20}};
+  const double *coef_rows[2] = {coef[0], coef[1]};
+  EXPECT_EQ(by_block.row<10>(coef_rows, 1), coef[1]);
+  EXPECT_EQ(by_pointer.row<10>(coef_rows, 1), coef[1]);
+}
+
 TEST(FamilyLoops, TensorGatherIsExactOnAffineMotion)
 {
   check_affine_gather(jittered(square_lattice(6, 6, l0), 0.15, 5));
