@@ -46,7 +46,6 @@ template <bool PERIODIC, bool AXIS = false, bool CONTIGUOUS = false> struct Posi
   const double *const *x0 = nullptr;
   const int *periodic = nullptr;
   const double *prd0 = nullptr;
-  static constexpr bool contiguous = CONTIGUOUS;
 
   // row j of a per-atom array of n columns
   template <int N> static const double *row(const double *const *a, int j)
