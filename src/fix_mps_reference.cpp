@@ -19,7 +19,7 @@ using namespace LAMMPS_NS;
 
 FixMPSReference::FixMPSReference(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), built(false), maxpartner(1), npartner(nullptr), partner(nullptr),
-      x0(nullptr), nbroken(0), npairvalues(0), pairvalues(nullptr), fref(nullptr),
+      coded(nullptr), x0(nullptr), nbroken(0), npairvalues(0), pairvalues(nullptr), fref(nullptr),
       family_q0(nullptr), reach(0.0), step_factor(-1.0), family_reference(-1.0), step_key(0),
       reach_wanted(0.0)
 {
@@ -40,7 +40,7 @@ FixMPSReference::FixMPSReference(LAMMPS *lmp, int narg, char **arg)
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
   atom->add_callback(Atom::BORDER);
-  for (int i = 0; i < atom->nmax; i++) npartner[i] = 0;
+  for (int i = 0; i < atom->nmax; i++) npartner[i] = coded[i] = 0;
 }
 
 FixMPSReference::~FixMPSReference()
@@ -50,6 +50,7 @@ FixMPSReference::~FixMPSReference()
   atom->delete_callback(id, Atom::BORDER);
   memory->destroy(npartner);
   memory->destroy(partner);
+  memory->destroy(coded);
   memory->destroy(x0);
   memory->destroy(pairvalues);
   memory->destroy(fref);
@@ -73,9 +74,17 @@ void FixMPSReference::set_maxpartner(int n)
     memory->destroy(pairvalues);
     pairvalues = grown;
   }
+  // the owned rows keep their families at the wider stride, the last moving first (only rows
+  // in use are touched: the block's other pages stay unmapped until an atom needs them)
+  const int narrow = maxpartner;
   maxpartner = all;
   maxexchange = 5 + nowned_values() + maxpartner * (1 + npairvalues);
   memory->grow(partner, atom->nmax, maxpartner, "mps/reference:partner");
+  tagint *rows = partner[0];
+  for (int i = atom->nlocal - 1; i > 0; i--)
+    if (family_size(i) > 0)
+      memmove(rows + (size_t)i * maxpartner, rows + (size_t)i * narrow,
+              sizeof(tagint) * family_size(i));
 }
 
 void FixMPSReference::set_pair_values(int n)
@@ -115,33 +124,47 @@ void FixMPSReference::build(const std::vector<int> &offset, const std::vector<ta
                             bool newborn)
 {
   const int nlocal = atom->nlocal;
-  double **x = atom->x;
+  int largest = 0;
+  for (int i = 0; i < nlocal; i++) largest = MAX(largest, offset[i + 1] - offset[i]);
+  start_build(largest, newborn);
+  for (int i = 0; i < nlocal; i++) {
+    if (newborn && !pending(i)) continue;
+    std::copy(ids.begin() + offset[i], ids.begin() + offset[i + 1], partner[i]);
+    finish_row(i, offset[i + 1] - offset[i]);
+  }
+  finish_build();
+}
 
-  int nmax_family = 0;
-  for (int i = 0; i < nlocal; i++) nmax_family = MAX(nmax_family, offset[i + 1] - offset[i]);
-  set_maxpartner(MAX(nmax_family, 1));
-
+void FixMPSReference::start_build(int largest, bool newborn)
+{
+  set_maxpartner(MAX(largest, 1));
   // a newborn body is referred to the box of the first build, as its partners are near
   if (!newborn) {
     prd0[0] = domain->xprd;
     prd0[1] = domain->yprd;
     prd0[2] = domain->zprd;
   }
-  for (int i = 0; i < nlocal; i++) {
-    if (newborn && !pending(i)) continue;
-    if (fref && !built) {
-      for (int k = 0; k < 9; k++) fref[i][k] = (k % 4 == 0) ? 1.0 : 0.0;
-      family_q0[i] = -1.0;
-    }
-    x0[i][0] = x[i][0];
-    x0[i][1] = x[i][1];
-    x0[i][2] = x[i][2];
-    tagint *p = partner[i];
-    std::copy(ids.begin() + offset[i], ids.begin() + offset[i + 1], p);
-    // ID order makes every sum over a family independent of the domain decomposition
-    std::sort(p, p + (offset[i + 1] - offset[i]));
-    npartner[i] = static_cast<int>(std::unique(p, p + (offset[i + 1] - offset[i])) - p);
+}
+
+void FixMPSReference::finish_row(int i, int n)
+{
+  if (fref && !built) {
+    for (int k = 0; k < 9; k++) fref[i][k] = (k % 4 == 0) ? 1.0 : 0.0;
+    family_q0[i] = -1.0;
   }
+  double **x = atom->x;
+  x0[i][0] = x[i][0];
+  x0[i][1] = x[i][1];
+  x0[i][2] = x[i][2];
+  tagint *p = partner[i];
+  // ID order makes every sum over a family independent of the domain decomposition
+  std::sort(p, p + n);
+  npartner[i] = static_cast<int>(std::unique(p, p + n) - p);
+  coded[i] = 0;
+}
+
+void FixMPSReference::finish_build()
+{
   // ghosts need the reference positions of their owners at once, before the next borders()
   comm->forward_comm(this);
   built = true;
@@ -159,8 +182,8 @@ void FixMPSReference::drop_partner(int i, int k)
 double FixMPSReference::memory_usage()
 {
   const int nmax = atom->nmax;
-  return (double)nmax * sizeof(int) + (double)nmax * maxpartner * sizeof(tagint) +
-         (double)nmax * 3 * sizeof(double) +
+  return (double)nmax * (sizeof(int) + 1) + (double)nmax * maxpartner * sizeof(tagint) +
+         (double)slot_tag.capacity() * sizeof(tagint) + (double)nmax * 3 * sizeof(double) +
          (double)nmax * maxpartner * npairvalues * sizeof(double) +
          (double)nmax * nowned_values() * sizeof(double);
 }
@@ -169,6 +192,7 @@ void FixMPSReference::grow_arrays(int nmax)
 {
   memory->grow(npartner, nmax, "mps/reference:npartner");
   memory->grow(partner, nmax, maxpartner, "mps/reference:partner");
+  memory->grow(coded, nmax, "mps/reference:coded");
   memory->grow(x0, nmax, 3, "mps/reference:x0");
   if (npairvalues > 0)
     memory->grow(pairvalues, nmax, maxpartner * npairvalues, "mps/reference:pairvalues");
@@ -181,6 +205,7 @@ void FixMPSReference::grow_arrays(int nmax)
 void FixMPSReference::copy_arrays(int i, int j, int /*delflag*/)
 {
   npartner[j] = npartner[i];
+  coded[j] = coded[i];
   memcpy(partner[j], partner[i], sizeof(tagint) * family_size(i));
   memcpy(x0[j], x0[i], 3 * sizeof(double));
   if (npairvalues > 0)
@@ -196,6 +221,7 @@ void FixMPSReference::copy_arrays(int i, int j, int /*delflag*/)
 void FixMPSReference::set_arrays(int i)
 {
   npartner[i] = -1;
+  coded[i] = 0;
   x0[i][0] = atom->x[i][0];
   x0[i][1] = atom->x[i][1];
   x0[i][2] = atom->x[i][2];
@@ -213,7 +239,7 @@ int FixMPSReference::pack_exchange(int i, double *buf)
   buf[m++] = x0[i][1];
   buf[m++] = x0[i][2];
   buf[m++] = npartner[i];
-  for (int k = 0; k < npartner[i]; k++) buf[m++] = ubuf(partner[i][k]).d;
+  for (int k = 0; k < npartner[i]; k++) buf[m++] = ubuf(partner_id(i, k)).d;
   for (int v = 0; v < npartner[i] * npairvalues; v++) buf[m++] = pairvalues[i][v];
   if (fref) {
     for (int k = 0; k < 9; k++) buf[m++] = fref[i][k];
@@ -230,6 +256,7 @@ int FixMPSReference::unpack_exchange(int nlocal, double *buf)
   x0[nlocal][2] = buf[m++];
   npartner[nlocal] = static_cast<int>(buf[m++]);
   for (int k = 0; k < npartner[nlocal]; k++) partner[nlocal][k] = (tagint)ubuf(buf[m++]).i;
+  coded[nlocal] = 0;
   for (int v = 0; v < npartner[nlocal] * npairvalues; v++) pairvalues[nlocal][v] = buf[m++];
   if (fref) {
     for (int k = 0; k < 9; k++) fref[nlocal][k] = buf[m++];
@@ -361,7 +388,7 @@ int FixMPSReference::pack_restart(int i, double *buf)
   buf[m++] = x0[i][1];
   buf[m++] = x0[i][2];
   buf[m++] = npartner[i];
-  for (int k = 0; k < npartner[i]; k++) buf[m++] = ubuf(partner[i][k]).d;
+  for (int k = 0; k < npartner[i]; k++) buf[m++] = ubuf(partner_id(i, k)).d;
   for (int v = 0; v < npartner[i] * npairvalues; v++) buf[m++] = pairvalues[i][v];
   if (fref) {
     for (int k = 0; k < 9; k++) buf[m++] = fref[i][k];
@@ -384,6 +411,7 @@ void FixMPSReference::unpack_restart(int nlocal, int nth)
   npartner[nlocal] = static_cast<int>(extra[nlocal][m++]);
   for (int k = 0; k < npartner[nlocal]; k++)
     partner[nlocal][k] = (tagint)ubuf(extra[nlocal][m++]).i;
+  coded[nlocal] = 0;
   for (int v = 0; v < npartner[nlocal] * npairvalues; v++)
     pairvalues[nlocal][v] = extra[nlocal][m++];
   if (fref) {

@@ -52,6 +52,12 @@ class FixMPSReference : public Fix {
   // any order, repeats allowed: periodic images of one partner), for every atom or (newborn)
   // only for the atoms created since (pending)
   void build(const std::vector<int> &offset, const std::vector<tagint> &ids, bool newborn = false);
+  // The same in place, without a list of all IDs beside the rows: start_build makes room for
+  // families of up to `largest` partners (collective), the caller writes the n IDs of atom i
+  // into partner[i] and calls finish_row(i, n), and finish_build ends it (collective).
+  void start_build(int largest, bool newborn);
+  void finish_row(int i, int n);
+  void finish_build();
   // an atom created after the families were built (fix deposit, create_atoms) has none yet
   bool pending(int i) const { return npartner[i] < 0; }
   int family_size(int i) const { return npartner[i] > 0 ? npartner[i] : 0; }
@@ -70,10 +76,24 @@ class FixMPSReference : public Fix {
   // (identity until the families are rebuilt on the current configuration).
   void enable_fref();
 
-  bool built;          // families exist (from setup or a restart file)
-  int maxpartner;      // global maximum family size
-  int *npartner;       // family size per atom (-1: pending, created after the build)
-  tagint **partner;    // partner IDs
+  bool built;     // families exist (from setup or a restart file)
+  int maxpartner; // global maximum family size
+  int *npartner;  // family size per atom (-1: pending, created after the build)
+  // per atom, maxpartner slots: the partner IDs, or once MPSFamilies has mapped the row
+  // (coded[i]) the partners' local codes (index j, or ~j for a mirror image), in place: the
+  // row is the pair style's family cache, and one 4-byte slot serves both. A coded row is
+  // read back as IDs through the tags its local slots had when it was coded (slot_tag), so
+  // it stays valid however the atoms are exchanged, sorted or deleted before the next map.
+  tagint **partner;
+  unsigned char *coded;
+  std::vector<tagint> slot_tag;
+  // the ID of partner slot k of atom i, in either state of the row
+  tagint partner_id(int i, int k) const
+  {
+    const tagint p = partner[i][k];
+    if (!coded[i]) return p;
+    return p < 0 ? -slot_tag[~p] : slot_tag[p];
+  }
   double **x0;         // reference positions (owned and ghost atoms)
   bigint nbroken;      // bonds dropped on this rank since the start
   double prd0[3];      // box lengths when the families were made (minimum image of X0_j - X0_i)

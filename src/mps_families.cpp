@@ -36,7 +36,6 @@ MPSFamilies::~MPSFamilies()
 {
   memory->destroy(offset);
   memory->destroy(frozen_flags);
-  memory->destroy(partner);
   memory->destroy(weight);
   memory->destroy(length);
   memory->destroy(volumes);
@@ -84,6 +83,16 @@ template mps::Positions<false, false, true> MPSFamilies::positions<false>() cons
 template mps::Positions<true, true, true> MPSFamilies::positions<true, true>() const;
 template mps::Positions<false, true, true> MPSFamilies::positions<false, true>() const;
 
+mps::FamilyView<float, tagint> MPSFamilies::view() const
+{
+  return {offset, ref->partner[0], weight, length, ref->maxpartner};
+}
+
+int MPSFamilies::code(int i, int c) const
+{
+  return static_cast<int>(ref->partner[i][c - offset[i]]);
+}
+
 void MPSFamilies::build(bool newborn)
 {
   const int nlocal = atom->nlocal;
@@ -101,23 +110,38 @@ void MPSFamilies::build(bool newborn)
   const int *type = atom->type;
   double **x = atom->x;
   const tagint *tag = atom->tag;
-  std::vector<int> offsets(nlocal + 1, 0);
-  std::vector<tagint> ids;
-  for (int ii = 0; ii < list_family->inum; ii++) {
-    const int i = list_family->ilist[ii];
-    if (born_flags[i]) {
+  // the partners are counted, then written straight into the rows of their IDs, so that the
+  // list's pages and the rows are all the build holds at once (doc/performance.md)
+  std::vector<int> count(nlocal, 0);
+  for (int pass = 0; pass < 2; pass++) {
+    for (int ii = 0; ii < list_family->inum; ii++) {
+      const int i = list_family->ilist[ii];
+      if (!born_flags[i]) continue;
+      int n = 0;
+      tagint *row = pass == 1 ? ref->partner[i] : nullptr;
+      auto take = [&](tagint id) {
+        if (row) row[n] = id;
+        n++;
+      };
       for (int jj = 0; jj < list_family->numneigh[i]; jj++) {
         const int j = list_family->firstneigh[i][jj] & NEIGHMASK;
         if (newborn && detach[j] < 0.5) continue;
-        if (joins(i, j, false)) ids.push_back(tag[j]);
-        if (cfg.axis && joins(i, j, true)) ids.push_back(-tag[j]);
+        if (joins(i, j, false)) take(tag[j]);
+        if (cfg.axis && joins(i, j, true)) take(-tag[j]);
       }
-      if (cfg.axis && joins(i, i, true)) ids.push_back(-tag[i]); // its own mirror image
+      if (cfg.axis && joins(i, i, true)) take(-tag[i]); // its own mirror image
+      count[i] = n;
     }
-    offsets[i + 1] = static_cast<int>(ids.size());
+    if (pass == 0) {
+      int largest = 0;
+      for (const int n : count) largest = MAX(largest, n);
+      ref->start_build(largest, newborn);
+    }
   }
   release_list_pages();
-  ref->build(offsets, ids, newborn);
+  for (int i = 0; i < nlocal; i++)
+    if (born_flags[i]) ref->finish_row(i, count[i]);
+  ref->finish_build();
   tagint bad = 0;
   for (int i = 0; i < nlocal; i++)
     if (born_flags[i] && ref->npartner[i] == 0 && (bad == 0 || atom->tag[i] < bad))
@@ -235,8 +259,6 @@ void MPSFamilies::refresh(MPSFormulation &formulation)
   for (int i = 0; i < nlocal; i++) total += ref->npartner[i];
   if (total > capacity) {
     capacity = total + total / 8 + 16;
-    memory->destroy(partner);
-    memory->create(partner, capacity, "pair:cache_j");
     memory->destroy(weight);
     memory->create(weight, capacity, "pair:cache_w");
     memory->destroy(length);
@@ -262,7 +284,7 @@ void MPSFamilies::refresh(MPSFormulation &formulation)
       const bool free_i = detach[i] > 0.5;
       // backwards: drop_partner moves the last partner, already examined, into slot k
       for (int k = ref->npartner[i] - 1; k >= 0; k--)
-        if (free_i || detach[mps::partner_of(partner[offset[i] + k])] > 0.5) {
+        if (free_i || detach[mps::partner_of(code(i, offset[i] + k))] > 0.5) {
           ref->drop_partner(i, k);
           dropped++;
         }
@@ -307,7 +329,7 @@ void MPSFamilies::mark_frozen()
     if (!(mask[i] & bit)) continue;
     frozen_flags[i] = 2;
     for (int c = offset[i]; c < offset[i + 1]; c++)
-      if (!(mask[mps::partner_of(partner[c])] & bit)) frozen_flags[i] = 1;
+      if (!(mask[mps::partner_of(code(i, c))] & bit)) frozen_flags[i] = 1;
   }
 }
 
@@ -332,16 +354,18 @@ void MPSFamilies::map()
   double **x = atom->x;
   const int *type = atom->type;
   int *npartner = ref->npartner;
-  tagint **ids = ref->partner;
+  tagint **rows = ref->partner;
   const double reach_now = reach();
   int m = 0;
   overstretched = 0;
   tagint crossing = 0, crossing_partner = 0; // a family that crosses bodies
   for (int i = 0; i < nlocal; i++) {
     offset[i] = m;
+    // slots below k hold codes of this map, slots from k on what the row held before it
     for (int k = 0; k < npartner[i]; k++) {
-      const bool mirror = ids[i][k] < 0; // the mirror image across the axis
-      int j = atom->map(mirror ? -ids[i][k] : ids[i][k]);
+      const tagint id = ref->partner_id(i, k);
+      const bool mirror = id < 0; // the mirror image across the axis
+      int j = atom->map(mirror ? -id : id);
       bool keep = j >= 0;
       if (keep) {
         j = domain->closest_image(i, j);
@@ -360,9 +384,14 @@ void MPSFamilies::map()
         ref->drop_partner(i, k--);
         continue;
       }
-      partner[m++] = mirror ? ~j : j;
+      rows[i][k] = mirror ? ~j : j;
+      m++;
     }
+    ref->coded[i] = 1;
   }
+  // what the codes stand for until the next map (a row coded now is read back through it)
+  const int nall = nlocal + atom->nghost;
+  ref->slot_tag.assign(atom->tag, atom->tag + nall);
   offset[nlocal] = m;
   mps_collective_error(
       lmp, crossing,
@@ -391,13 +420,13 @@ int MPSFamilies::geometry(MPSFormulation &formulation)
   with_positions([&](auto pos) {
     for (int i = 0; i < nlocal; i++)
       for (int c = offset[i]; c < offset[i + 1]; c++) {
-        const int j = pos.index(partner[c]);
+        const int j = pos.index(code(i, c));
         double X[3] = {0.0, 0.0, 0.0};
-        pos.template reference<3>(i, partner[c], X);
+        pos.template reference<3>(i, code(i, c), X);
         const double r0 = std::sqrt(X[0] * X[0] + X[1] * X[1] + X[2] * X[2]);
         // stored in single precision (half the bytes of the largest per-partner array): every
         // sum uses the stored value, so the operators stay exact and the forces an exact gradient
-        const double d0 = ref->fref ? initial_distance(i, partner[c], X) : r0;
+        const double d0 = ref->fref ? initial_distance(i, code(i, c), X) : r0;
         const double re = cfg.re_pair[type[i]][type[j]];
         weight[c] = static_cast<float>(mps::weight(cfg.weight, d0, re));
         // a partner found within re can only lie beyond it if the IDs it is known by now
@@ -494,7 +523,7 @@ double MPSFamilies::nearest_partner(int i) const
   with_positions([&](auto pos) {
     for (int c = offset[i]; c < offset[i + 1]; c++) {
       double X[3] = {0.0, 0.0, 0.0};
-      pos.template reference<3>(i, partner[c], X);
+      pos.template reference<3>(i, code(i, c), X);
       d2 = MIN(d2, X[0] * X[0] + X[1] * X[1] + X[2] * X[2]);
     }
   });
@@ -563,7 +592,8 @@ void MPSFamilies::prepare_metric()
 
 double MPSFamilies::memory_usage() const
 {
-  // per atom: volume, detach flag; per partner: the local index, the weight, pairwise also |X|
+  // per atom: volume, detach flag; per partner: the weight, pairwise also |X| (the local codes
+  // are FixMPSReference's partner rows)
   return (double)nmax_atom * 2 * sizeof(double) + (double)nmax_offset * sizeof(int) +
-         (double)capacity * (sizeof(int) + sizeof(float) + (length ? sizeof(double) : 0));
+         (double)capacity * (sizeof(float) + (length ? sizeof(double) : 0));
 }

@@ -92,7 +92,10 @@ class MPSFamilies : protected Pointers {
   // the smallest reference distance to a partner of owned atom i (INFINITY: no partner)
   double nearest_partner(int i) const;
 
-  mps::FamilyView<float> view() const { return {offset, partner, weight, length}; }
+  // the codes are the rows of FixMPSReference's partner IDs, mapped in place
+  mps::FamilyView<float, tagint> view() const;
+  // the local code of partner slot c of owned atom i (index j, or ~j for a mirror image)
+  int code(int i, int c) const;
   bool periodic() const;
   bool axis() const { return cfg.axis; }
   // atom->x, x0 and the coefficient rows are contiguous (LAMMPS's 2D arrays)
@@ -129,7 +132,6 @@ class MPSFamilies : protected Pointers {
 
   int nmax_offset = 0, nmax_atom = 0, capacity = 0;
   int *offset = nullptr;    // [nlocal + 1]
-  int *partner = nullptr;   // local index of the partner (closest image)
   float *weight = nullptr;  // w(|X_ij|), fixed while the family is
   double *length = nullptr; // |X_ij| (bond_lengths only)
   double *detach = nullptr; // 1: detach (owned and ghost, the detach channel)

@@ -179,7 +179,7 @@ MPSPassReport MPSPairwise::particle_pass(const MPSPass &pass)
       const double th_i = coef[i][plastic_theta], dl_i = coef[i][plastic_delta];
       double sum_wee = 0.0, sum_we2 = 0.0;
       for (int c = view.begin(i); c < view.end(i); c++) {
-        const int j = view.j[c];
+        const int j = view.code(i, c);
         double r0, r, w, dx[D];
         const double eps = mps::bond_strain<D>(view, pos, i, c, r0, r, w, dx);
         double *p = mps::bond::slot(pv, c - view.begin(i));
@@ -260,7 +260,7 @@ template <int D> void MPSPairwise::least_squares_gradient(int i, double *F) cons
     Mat<D> K = Mat<D>::zero(), A;
     for (int c = view.begin(i); c < view.end(i); c++) {
       double X[D];
-      pos.template reference<D>(i, view.j[c], X);
+      pos.template reference<D>(i, view.code(i, c), X);
       mps::accumulate_outer<D>(K, view.w[c], X, X);
     }
     double unused;
@@ -282,7 +282,7 @@ template <int D> void MPSPairwise::virial_stress(int i, double *sigma) const
   const mps::PairwiseParticle pi{theta[i], coef[i][c_vol], coef[i][c_dev]};
   double s3[9] = {};
   for (int c = view.begin(i); c < view.end(i); c++) {
-    const int j = view.j[c];
+    const int j = view.code(i, c);
     double r0, r, w, dx[D];
     const double eps = mps::bond_strain<D>(view, pos, i, c, r0, r, w, dx);
     const double pe = pv ? mps::bond::slot(pv, c - view.begin(i))[mps::bond::trial_extension] : 0.0;

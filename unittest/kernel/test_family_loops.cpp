@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -69,6 +70,39 @@ template <int D> void check_affine_gather(const Lattice<D> &lat)
     for (std::size_t m = 0; m < fam[i].size(); ++m)
       mps::accumulate_outer<D>(K, fam[i].w[m], fam[i].X[m], fam[i].X[m]);
     EXPECT_NEAR(sum_wx2, mps::trace(F * K * mps::transpose(F)), 1e-12 * sum_wx2);
+  }
+}
+
+// The pair style keeps the partner codes in rows of a fixed stride (the rows of its partner
+// IDs, coded in place) beside the compressed rows of the weights: the same families in that
+// layout, with the unused tail of each row filled with junk, gather the same F bit for bit.
+TEST(FamilyLoops, StridedCodeRowsGatherTheSameAsTheCompressedRow)
+{
+  const Lattice<2> lat = square_lattice(5, 4, l0);
+  const auto fam = build_families(lat.X, 2.1 * l0);
+  const Cache<2> cache(fam, lat.X);
+  int stride = 0;
+  for (const auto &f : fam) stride = std::max(stride, static_cast<int>(f.size()) + 3);
+  std::vector<long> rows(lat.size() * stride, -12345);
+  for (std::size_t i = 0; i < lat.size(); ++i)
+    for (std::size_t m = 0; m < fam[i].size(); ++m) rows[i * stride + m] = fam[i].j[m];
+  const mps::FamilyView<double, long> strided{cache.offset.data(), rows.data(), cache.w.data(),
+                                              cache.r0.data(), stride};
+  std::mt19937 rng(5);
+  const Mat<2> F = Mat<2>::identity() + random_matrix<2>(rng, 0.3);
+  const auto x = affine(lat, F);
+  std::vector<const double *> xrows;
+  const auto pos = cache.positions(x, xrows);
+  for (std::size_t i = 0; i < lat.size(); ++i) {
+    const int n = static_cast<int>(i);
+    double s1, s2;
+    const Mat<2> a = mps::tensor_gather<2, true>(cache.view(), pos, n, s1);
+    const Mat<2> b = mps::tensor_gather<2, true>(strided, pos, n, s2);
+    for (int r = 0; r < 2; ++r)
+      for (int c = 0; c < 2; ++c) EXPECT_EQ(a[r][c], b[r][c]) << "particle " << i;
+    EXPECT_EQ(s1, s2);
+    for (int c = cache.offset[i]; c < cache.offset[i + 1]; ++c)
+      EXPECT_EQ(strided.code(n, c), cache.view().code(n, c));
   }
 }
 

@@ -12,20 +12,31 @@
 
 namespace mps {
 
-// The families of particles 0..n-1 as a compressed row: the partners of i are j[c] for c in
-// [offset[i], offset[i + 1]), with weight w[c] and (pairwise only) reference length r0[c]. In
-// axisymmetry a partner code may be ~j (negative): the mirror image of particle j across the
-// axis x = 0 (Positions<..., true> decodes it).
+// The families of particles 0..n-1 as a compressed row: the partners of i are the cache slots c
+// in [offset[i], offset[i + 1]), with weight w[c], (pairwise only) reference length r0[c] and
+// partner code(i, c). The codes lie in the same compressed row (stride 0), or in rows of
+// `stride` slots per particle, the first offset[i + 1] - offset[i] of them used (the pair style
+// keeps them in the rows of its partner IDs, which it codes in place: one 4-byte slot per
+// partner for both). In axisymmetry a code may be ~j (negative): the mirror image of particle j
+// across the axis x = 0 (Positions<..., true> decodes it).
 // Weight: the stored type (float in the pair style: half the bytes, and every sum uses the
 // stored value, so the operators stay exact).
-template <class Weight> struct FamilyView {
+template <class Weight, class Index = int> struct FamilyView {
   const int *offset = nullptr;
-  const int *j = nullptr;
+  const Index *j = nullptr;
   const Weight *w = nullptr;
   const double *r0 = nullptr;
+  int stride = 0;
   int begin(int i) const { return offset[i]; }
   int end(int i) const { return offset[i + 1]; }
   bool empty(int i) const { return offset[i] == offset[i + 1]; }
+  // the codes of i's slots: codes(i)[c] for c in [begin(i), end(i)) (taken once per particle
+  // in the loops)
+  const Index *codes(int i) const
+  {
+    return stride ? j + (static_cast<long>(i) * stride - offset[i]) : j;
+  }
+  int code(int i, int c) const { return static_cast<int>(codes(i)[c]); }
 };
 
 // The particle a partner code stands for (itself, or the particle whose mirror image it is).
@@ -103,7 +114,7 @@ inline void family_moments(const Fam &fam, const Pos &pos, int i, Mat<3> &K, dou
   sum_wr2 = 0.0;
   for (int c = fam.begin(i); c < fam.end(i); c++) {
     double X[3] = {0.0, 0.0, 0.0};
-    pos.template reference<3>(i, fam.j[c], X);
+    pos.template reference<3>(i, fam.code(i, c), X);
     const double r2 = X[0] * X[0] + X[1] * X[1] + X[2] * X[2];
     const double w = fam.w[c];
     sum_w += w;
@@ -122,7 +133,7 @@ inline double family_stiffness(const Fam &fam, const Pos &pos, int i, const Mat<
   double s = 0.0;
   for (int c = fam.begin(i); c < fam.end(i); c++) {
     double X[3] = {0.0, 0.0, 0.0};
-    pos.template reference<D>(i, fam.j[c], X);
+    pos.template reference<D>(i, fam.code(i, c), X);
     const double w = fam.w[c];
     for (int a = 0; a < D; a++) {
       double ax = 0.0;
@@ -133,11 +144,12 @@ inline double family_stiffness(const Fam &fam, const Pos &pos, int i, const Mat<
   return s * l0 * l0;
 }
 
-// The reference and current vectors X_ij, x_ij of cache slot c of particle i; returns w_ij.
+// The reference and current vectors X_ij, x_ij of cache slot c of particle i, whose partner
+// has the given code; returns w_ij.
 template <int D, class Fam, class Pos>
-inline double bond_vectors(const Fam &fam, const Pos &pos, int i, int c, double *X, double *dx)
+inline double bond_vectors(const Fam &fam, const Pos &pos, int i, int c, int code, double *X,
+                           double *dx)
 {
-  const int code = fam.j[c];
   pos.template reference<D>(i, code, X);
   pos.template current<D>(i, code, dx);
   return fam.w[c];
@@ -150,9 +162,10 @@ inline Mat<D> tensor_gather(const Fam &fam, const Pos &pos, int i, double &sum_w
 {
   Mat<D> G = Mat<D>::zero();
   sum_wx2 = 0.0;
+  const auto *codes = fam.codes(i);
   for (int c = fam.begin(i); c < fam.end(i); c++) {
     double X[D], dx[D];
-    const double w = bond_vectors<D>(fam, pos, i, c, X, dx);
+    const double w = bond_vectors<D>(fam, pos, i, c, static_cast<int>(codes[c]), X, dx);
     accumulate_outer<D>(G, w, dx, X);
     if constexpr (ENERGY)
       for (int a = 0; a < D; a++) sum_wx2 += w * dx[a] * dx[a];
@@ -207,10 +220,11 @@ inline void tensor_forces(int n, const Fam &fam, const Pos &pos, const double *c
     if (skip(i)) continue;
     const auto ci = load_tensor_coefficients<D>(coef[i]);
     double fi[D] = {};
+    const auto *codes = fam.codes(i);
     for (int c = fam.begin(i); c < fam.end(i); c++) {
       double X[D], dx[D];
-      const double w = bond_vectors<D>(fam, pos, i, c, X, dx);
-      const int code = fam.j[c];
+      const int code = static_cast<int>(codes[c]);
+      const double w = bond_vectors<D>(fam, pos, i, c, code, X, dx);
       TensorParticle<D> cj;
       if constexpr (D == 2) {
         cj = pos.mirrored(code) ? load_mirror_coefficients(coef[pos.index(code)])
@@ -233,7 +247,7 @@ template <int D, class Fam, class Pos>
 inline double bond_strain(const Fam &fam, const Pos &pos, int i, int c, double &r0, double &r,
                           double &w, double *dx)
 {
-  pos.template current<D>(i, fam.j[c], dx);
+  pos.template current<D>(i, fam.code(i, c), dx);
   double r2 = 0.0;
   for (int a = 0; a < D; a++) r2 += dx[a] * dx[a];
   r0 = fam.r0[c];
@@ -268,7 +282,7 @@ inline void pairwise_forces(int n, const Fam &fam, const Pos &pos, const double 
     const PairwiseParticle pi{theta[i], coef[i][0], coef[i][1]};
     double fi[D] = {};
     for (int c = fam.begin(i); c < fam.end(i); c++) {
-      const int j = pos.index(fam.j[c]);
+      const int j = pos.index(fam.code(i, c));
       double r0, r, w, dx[D];
       const double eps = bond_strain<D>(fam, pos, i, c, r0, r, w, dx);
       const double pe = extension(i, c - fam.begin(i));
