@@ -25,7 +25,8 @@ using namespace LAMMPS_NS;
 // Columns follow the keywords: strain (2D exx eyy exy, 3D exx eyy ezz exy exz eyz), volumetric,
 // vonmises, plastic (eps_p T), stress (2D sxx syy sxy szz, 3D sxx syy szz sxy sxz syz), partners
 // (family size; 0: a detached particle), contact (touching and bonded pairs with other bodies),
-// hoop (axisymmetric: the hoop strain E_tt and stress sigma_tt).
+// hoop (axisymmetric: the hoop strain E_tt and stress sigma_tt), step (the particle's stable
+// step).
 // Without any of the three strain keywords the columns start with strain volumetric vonmises.
 ComputeMPSStrain::ComputeMPSStrain(LAMMPS *lmp, int narg, char **arg)
     : Compute(lmp, narg, arg), pair(nullptr), plastic(nullptr), nmax(0), values(nullptr)
@@ -49,6 +50,8 @@ ComputeMPSStrain::ComputeMPSStrain(LAMMPS *lmp, int narg, char **arg)
       g = Group::contact;
     else if (strcmp(arg[iarg], "hoop") == 0)
       g = Group::hoop;
+    else if (strcmp(arg[iarg], "step") == 0)
+      g = Group::step;
     else
       error->all(FLERR, "Unknown compute mps/strain keyword '{}'", arg[iarg]);
     for (Group h : groups)
@@ -182,8 +185,21 @@ void ComputeMPSStrain::compute_peratom()
         v[c++] = s[8];
         break;
       }
+      case Group::step: {
+        // a particle that offered none (detached, never computed) bounds nothing: 0
+        const double dt = pair->particle_step(i);
+        v[c++] = std::isfinite(dt) ? dt : 0.0;
+        break;
+      }
       }
   }
+}
+
+bool ComputeMPSStrain::reports_step() const
+{
+  for (Group g : groups)
+    if (g == Group::step) return true;
+  return false;
 }
 
 double ComputeMPSStrain::memory_usage()

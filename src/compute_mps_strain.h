@@ -20,7 +20,8 @@ namespace LAMMPS_NS {
 // Per-atom Green-Lagrange strain E = (F^T F - I)/2, its volumetric part tr(E) and von Mises
 // equivalent, the plastic state of fix mps/plastic and the Cauchy stress, in column groups
 // chosen by keyword (both formulations: the pair style provides F and the stress), the size
-// of each particle's family (0: detached), and in axisymmetry the hoop strain and stress.
+// of each particle's family (0: detached), in axisymmetry the hoop strain and stress, and the
+// stable time step each particle's own estimate allows.
 class ComputeMPSStrain : public Compute {
  public:
   ComputeMPSStrain(class LAMMPS *, int, char **);
@@ -28,9 +29,11 @@ class ComputeMPSStrain : public Compute {
   void init() override;
   void compute_peratom() override;
   double memory_usage() override;
+  // whether the particles' stable steps are a column (the pair style keeps them then)
+  bool reports_step() const;
 
  private:
-  enum class Group { strain, volumetric, vonmises, plastic, stress, partners, contact, hoop };
+  enum class Group { strain, volumetric, vonmises, plastic, stress, partners, contact, hoop, step };
   std::vector<Group> groups;
   class PairMPSElastoplastic *pair;
   class FixMPSPlastic *plastic;

@@ -14,6 +14,7 @@
 #include "kernel/material/material_law.h"
 #include "kernel/math/exact_sum.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -53,6 +54,7 @@ struct MPSModel {
   FixMPSPlastic *plastic; // null: elastic
   MPSForwarder *courier;
   bool keep_fields; // tensor: keep F and tau per atom (compute mps/strain, reference update)
+  bool keep_steps;  // keep each particle's stable step (compute mps/strain step)
 };
 
 // What one force evaluation asks of a formulation's passes.
@@ -113,6 +115,12 @@ class MPSFormulation : protected Pointers {
   virtual double largest_family_stiffness() const { return 0.0; }
   // per owned atom, 1: eroded by the last pass 1 (settings erode; empty: none)
   virtual const std::vector<char> &eroding() const { return no_erosion; }
+  // with keep_steps: the stable step owned atom i offered at the last force evaluation that
+  // computed the running estimate (INFINITY: none, e.g. a detached particle)
+  double particle_step(int i) const
+  {
+    return i < static_cast<int>(steps.size()) ? steps[i] : INFINITY;
+  }
   virtual double memory_usage() const = 0;
 
   static std::unique_ptr<MPSFormulation> create(LAMMPS *lmp, const MPSModel &m);
@@ -120,6 +128,17 @@ class MPSFormulation : protected Pointers {
  protected:
   MPSModel model;
   std::vector<char> no_erosion;
+  std::vector<double> steps; // keep_steps: per owned atom, the step it offered
+  // at a pass that computes the running estimate: start the per-particle record
+  void start_steps(const MPSPass &pass, int nlocal)
+  {
+    if (model.keep_steps && pass.limit_due) steps.assign(nlocal, INFINITY);
+  }
+  // particle i offered stretch s over its scale and signal speed (keep_steps only)
+  void record_step(int i, double scale, double speed, double s)
+  {
+    if (!steps.empty()) steps[i] = std::min(steps[i], s * scale / speed);
+  }
 };
 
 } // namespace LAMMPS_NS

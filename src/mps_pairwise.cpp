@@ -121,21 +121,23 @@ MPSPassReport MPSPairwise::particle_pass(const MPSPass &pass)
   const bool reuse = pass.reuse && !EFLAG && !PLASTIC;
   auto skipped = [&](int i) { return fam.empty(i) || pass.idle_particle(i); };
   mps::StableStep<D> limit;
+  start_steps(pass, nlocal);
+  auto offer = [&](int i) {
+    const double scale = estimator.scale(type[i]), speed = estimator.signal_speed(v[i], type[i]);
+    limit.offer_stretch(scale, speed, 1.0, tag[i]);
+    record_step(i, scale, speed, 1.0);
+  };
   for (int i = 0; i < nlocal; i++) {
     if (reuse && frozen[i] == 2) continue;
     if (skipped(i)) {
       detached_state(i);
       // a body in free flight is stress free, but its speed still bounds the step
-      if (!fam.empty(i) && limit_due)
-        limit.offer_stretch(estimator.scale(type[i]), estimator.signal_speed(v[i], type[i]), 1.0,
-                            tag[i]);
+      if (!fam.empty(i) && limit_due) offer(i);
       continue;
     }
     theta[i] = mps::pairwise_dilatation<D>(view, pos, i, n0[i]);
     // the pair forces are linear in the bond strains: compression does not stiffen them
-    if (limit_due)
-      limit.offer_stretch(estimator.scale(type[i]), estimator.signal_speed(v[i], type[i]), 1.0,
-                          tag[i]);
+    if (limit_due) offer(i);
     if (!(theta[i] > -1.0) && (report.bad == 0 || tag[i] < report.bad)) {
       // crushed (a mean bond shortening of 1/d), or NaN: the motion is no longer resolved
       report.bad = tag[i];

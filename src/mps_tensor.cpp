@@ -212,14 +212,18 @@ MPSPassReport MPSTensor::particle_pass(const MPSPass &pass)
   if (erode > 0.0) eroded.assign(nlocal, 0);
   [[maybe_unused]] double **x = atom->x, **x0 = model.ref->x0;
   mps::StableStep<D> limit;
+  start_steps(pass, nlocal);
   for (int i = 0; i < nlocal; i++) {
     if (reuse && frozen[i] == 2) continue;
     if (fam.empty(i) || pass.idle_particle(i)) {
       detached_state(i);
       // a body in free flight is stress free, but its speed still bounds the step
-      if (!fam.empty(i) && pass.limit_due)
-        limit.offer_stretch(estimator.scale(type[i]), estimator.signal_speed(v[i], type[i]), 1.0,
-                            tag[i]);
+      if (!fam.empty(i) && pass.limit_due) {
+        const double scale = estimator.scale(type[i]),
+                     speed = estimator.signal_speed(v[i], type[i]);
+        limit.offer_stretch(scale, speed, 1.0, tag[i]);
+        record_step(i, scale, speed, 1.0);
+      }
       continue;
     }
     const int itype = type[i];
@@ -290,22 +294,30 @@ MPSPassReport MPSTensor::particle_pass(const MPSPass &pass)
 
     if (pass.limit_due) {
       const double scale = estimator.scale(itype), speed = estimator.signal_speed(v[i], itype);
-      if constexpr (AXIS)
-        limit.offer_stretch(scale, speed, mps::smallest_stretch(Fs, hoop_stretch), tag[i]);
-      else
+      if constexpr (AXIS) {
+        const double s = mps::smallest_stretch(Fs, hoop_stretch);
+        limit.offer_stretch(scale, speed, s, tag[i]);
+        record_step(i, scale, speed, s);
+      } else {
         limit.offer(scale, speed, Fs, tag[i]);
+        if (model.keep_steps)
+          record_step(
+              i, scale, speed,
+              std::sqrt(std::max(0.0, mps::smallest_eigenvalue(mps::right_cauchy_green(Fs)))));
+      }
       // a reference family stiffer than both the particle's family as first built and the
       // stiffest family the step factor was measured on (squeezed, or a few partners nearly on
       // a line after updates): the ratio of the stiffness indices stands for the reference's
       // compression, F's stretch for the deformation since
       const double *q0 = model.ref->family_q0;
       const double q_ok = q0 ? std::max(q0[i], estimator.family_reference()) : 0.0;
-      if (q_ok > 0.0 && family_stiffness[i] > q_ok)
-        limit.offer_stretch(
-            scale, speed,
+      if (q_ok > 0.0 && family_stiffness[i] > q_ok) {
+        const double s =
             std::sqrt(q_ok / family_stiffness[i] *
-                      std::max(0.0, mps::smallest_eigenvalue(mps::right_cauchy_green(F)))),
-            tag[i]);
+                      std::max(0.0, mps::smallest_eigenvalue(mps::right_cauchy_green(F))));
+        limit.offer_stretch(scale, speed, s, tag[i]);
+        record_step(i, scale, speed, s);
+      }
     }
 
     const auto c = mps::tensor_coefficients<D>(F, P, A, volume[i], hg_stiffness[i]);

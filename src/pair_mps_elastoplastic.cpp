@@ -4,6 +4,7 @@
 
 #include "pair_mps_elastoplastic.h"
 
+#include "compute_mps_strain.h"
 #include "fix_mps_plastic.h"
 #include "fix_mps_reference.h"
 #include "mps_axis.h"
@@ -311,8 +312,13 @@ void PairMPSElastoplastic::init_style()
       {set.update, set.break_factor, remax, re_pair, body_map.get(), type_spacing, axis}, fixref,
       families.get(), &estimator);
   kept_generation = -1;
+  bool keep_steps = false;
+  for (auto *c : modify->get_compute_by_style("^mps/strain$")) {
+    const auto *strain = dynamic_cast<ComputeMPSStrain *>(c);
+    keep_steps |= strain && strain->reports_step();
+  }
   const MPSModel model{set,    &materials->laws, type_material, families.get(), &estimator,
-                       fixref, plastic,          this,          keep_fields};
+                       fixref, plastic,          this,          keep_fields,    keep_steps};
   form = MPSFormulation::create(lmp, model);
   // the widest channel: the formulation's, or the plastic state the bonding criteria read
   comm_forward = std::max(form->forward_width(), contact_model->criterion_count());
@@ -631,6 +637,11 @@ void PairMPSElastoplastic::contact_forces(bool ev, bool vir)
 }
 
 /* ---------------------------------------------------------------------- */
+
+double PairMPSElastoplastic::particle_step(int i) const
+{
+  return form ? form->particle_step(i) : INFINITY;
+}
 
 int PairMPSElastoplastic::partners(int i) const
 {

@@ -80,6 +80,9 @@ class PairMPSElastoplastic : public Pair, public MPSForwarder {
   void deformation_gradient(int i, double *F) const;
   void cauchy_stress(int i, double *sigma) const;
   int partners(int i) const; // size of owned atom i's family (0: detached, a free particle)
+  // the stable step owned atom i offered at the last force evaluation that computed the
+  // running estimate (kept when a compute mps/strain reports it; INFINITY: none)
+  double particle_step(int i) const;
   // owned atom i's touching and bonded contact pairs at the last force evaluation
   void contact_pairs(int i, int &touching, int &bonded) const;
   int material_of_type(int t) const { return type_material[t]; }

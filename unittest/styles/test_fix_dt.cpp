@@ -74,6 +74,30 @@ TEST_F(MPSAdaptiveStep, FollowsCompressionNotRotation)
   EXPECT_NEAR(evaluate("f_dt[1]"), 0.8 * L0 / (c_p() + 300.0), 1e-9 * dt0);
 }
 
+// compute mps/strain step: each particle's own estimate, whose smallest is the one fix mps/dt
+// reads (to the bit), and which follows that particle's stretch and speed alone.
+TEST_F(MPSAdaptiveStep, ComputeStrainStepGivesEachParticlesEstimate)
+{
+  make_2d_block(12, 8);
+  set_pair("tensor plane_strain");
+  commands({"timestep 1e-9", "fix dt all mps/dt 0.5", "compute s all mps/strain vonmises step",
+            "compute lo all reduce min c_s[2]", "compute hi all reduce max c_s[2]",
+            "group fast id 40", "compute vfast fast reduce max c_s[2]", "run 0"});
+  const double est = evaluate("f_dt[1]");
+  EXPECT_EQ(evaluate("c_lo"), est);
+  // at rest and unstrained every particle allows the same, to the round-off of its F
+  EXPECT_NEAR(evaluate("c_hi"), est, 1e-12 * est);
+  command("velocity fast set 300 0 0 units box");
+  command("run 0");
+  EXPECT_EQ(evaluate("c_lo"), evaluate("f_dt[1]"));
+  EXPECT_NEAR(evaluate("c_vfast"), est * c_p() / (c_p() + 300.0), 1e-12 * est);
+  EXPECT_NEAR(evaluate("c_hi"), est, 1e-12 * est); // the others do not see the fast one's speed
+  map_positions(diagonal(0.8, 1.0, 1.0));
+  command("run 0");
+  EXPECT_NEAR(evaluate("c_hi"), 0.8 * est, 1e-9 * est);
+  EXPECT_EQ(evaluate("c_lo"), evaluate("f_dt[1]"));
+}
+
 TEST_F(MPSAdaptiveStep, PairwiseForcesDoNotStiffenUnderCompression)
 {
   make_2d_block(12, 8);
