@@ -138,7 +138,6 @@ class PairMPSElastoplastic : public Pair, public MPSForwarder {
   double sort_binsize = 0.0;           // the atom sort bin this style set (0: none)
   const MPSChannel *sending = nullptr; // the channel of the forward_comm under way
 
-  void check_particle_volumes();
   double initial_radius(int i) const;
   void print_laws();
   void internal_forces(int eflag, int vflag);
