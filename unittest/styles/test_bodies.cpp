@@ -307,6 +307,37 @@ TEST_F(MPSBodies, CreatedBodyGetsItsFamily)
   EXPECT_EQ(partners, column("st", 1));
 }
 
+// A body created later whose families are larger than any before (a finer spacing under one
+// family radius) widens the rows of partner IDs: the older families keep their partners.
+TEST_F(MPSBodies, LargerCreatedFamiliesWidenTheRows)
+{
+  box(false, 2);
+  block("left", 0, 5, 0, 5, 1);
+  commands({"mass 2 " + num(RHO_CU * 0.25 * L0 * L0),
+            "pair_style mps/elastoplastic tensor plane_strain re/length " + num(1.6 * L0),
+            "pair_coeff 1 1 " + copper() + " body 1", "pair_coeff 2 2 " + copper() + " body 2",
+            "pair_coeff 1 2 contact", "fix nve all nve", "timestep " + num(0.1 * L0 / C_P),
+            "compute st all mps/strain vonmises partners", "run 0"});
+  const auto before = column("st", 1);
+  ASSERT_EQ(before.size(), 36u);
+  // half the spacing, the same radius: 28 partners inside, against 8 in the first block
+  commands({"lattice sq " + num(0.5 * L0),
+            "region fine block " + num(9.8 * L0) + " " + num(13.2 * L0) + " " + num(-0.2 * L0) +
+                " " + num(3.2 * L0) + " -0.5 0.5 units box",
+            "create_atoms 2 region fine", "run 0"});
+  const auto partners = column("st", 1), strain = column("st", 0);
+  ASSERT_GT(partners.size(), 36u);
+  double largest = 0.0;
+  for (std::size_t k = 36; k < partners.size(); k++) largest = std::max(largest, partners[k]);
+  EXPECT_GT(largest, 20.0);
+  for (std::size_t k = 0; k < 36; k++) {
+    EXPECT_EQ(partners[k], before[k]) << "atom " << k + 1;
+    EXPECT_LT(std::fabs(strain[k]), 1e-12) << "atom " << k + 1;
+  }
+  command("run 20");
+  EXPECT_EQ(column("st", 1)[0], before[0]);
+}
+
 // The bad inputs of insertion: a body of one particle, and a body placed over another.
 TEST_F(MPSBodies, InsertionErrors)
 {
