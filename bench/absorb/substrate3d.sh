@@ -10,7 +10,6 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 source "$root/bench/lmp_binary.sh"
-plugin=$root/build/mpsplugin.so
 ns="12"
 v=600
 d=25e-6
@@ -19,7 +18,7 @@ extra=()
 while [ $# -gt 0 ]; do
   case $1 in
     --lmp) LMP_BIN=$2; shift 2 ;;
-    --plugin) plugin=$2; shift 2 ;;
+    --plugin) PLUGIN=$2; shift 2 ;;
     --n) ns=$2; shift 2 ;;
     --v) v=$2; shift 2 ;;
     --d) d=$2; shift 2 ;;
@@ -29,9 +28,9 @@ while [ $# -gt 0 ]; do
   esac
 done
 resolve_lmp
+resolve_plugin
+mpi_env
 lmp=$LMP_BIN
-plugin=$(cd "$(dirname "$plugin")" && pwd)/$(basename "$plugin")
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
 out=$here/out/substrate3d
 mkdir -p "$out"
 deck=$root/examples/coldspray/in.coldspray3d
@@ -47,7 +46,7 @@ for n in $ns; do
     absorb=no
     [ "$faces" = yes ] && absorb=yes
     log=$out/cu_cu.n$n.v$v.$faces.$side.$height.log
-    (cd "$root/examples/coldspray" && "$lmp" -in "$deck" -var plugin "$plugin" -var case cu_cu \
+    (cd "$root/examples/coldspray" && "$lmp" -in "$deck" -var plugin "$PLUGIN" -var case cu_cu \
       -var d "$d" -var n "$n" -var v "$v" -var absorb "$absorb" -var sub_l "$side" \
       -var sub_h "$height" "${extra[@]}" -log "$log" >/dev/null 2>&1) || true
     if ! grep -q "^MPS coldspray3d" "$log"; then
