@@ -13,6 +13,7 @@
 #include "update.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -20,8 +21,8 @@ using namespace LAMMPS_NS;
 FixMPSReference::FixMPSReference(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), built(false), maxpartner(1), npartner(nullptr), partner(nullptr),
       coded(nullptr), x0(nullptr), nbroken(0), npairvalues(0), pairvalues(nullptr), fref(nullptr),
-      family_q0(nullptr), reach(0.0), step_factor(-1.0), family_reference(-1.0), step_key(0),
-      reach_wanted(0.0)
+      family_q0(nullptr), transition(nullptr), reach(0.0), step_factor(-1.0),
+      family_reference(-1.0), step_key(0), reach_wanted(0.0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix MPS_REFERENCE command: it is internal");
   restart_global = 1;
@@ -55,6 +56,7 @@ FixMPSReference::~FixMPSReference()
   memory->destroy(pairvalues);
   memory->destroy(fref);
   memory->destroy(family_q0);
+  memory->destroy(transition);
 }
 
 void FixMPSReference::set_maxpartner(int n)
@@ -112,6 +114,14 @@ void FixMPSReference::enable_fref()
   comm_border = comm_forward = 3 + nextra_values();
 }
 
+void FixMPSReference::enable_transition()
+{
+  if (transition) return;
+  memory->create(transition, atom->nmax, 3, "mps/reference:transition");
+  for (int i = 0; i < atom->nmax; i++) transition[i][0] = transition[i][1] = transition[i][2] = NAN;
+  maxexchange = 5 + nowned_values() + maxpartner * (1 + npairvalues);
+}
+
 void FixMPSReference::copy_pair_value(int from, int to)
 {
   for (int i = 0; i < atom->nlocal; i++) {
@@ -152,6 +162,7 @@ void FixMPSReference::finish_row(int i, int n)
     for (int k = 0; k < 9; k++) fref[i][k] = (k % 4 == 0) ? 1.0 : 0.0;
     family_q0[i] = -1.0;
   }
+  if (transition) transition[i][0] = transition[i][1] = transition[i][2] = NAN;
   double **x = atom->x;
   x0[i][0] = x[i][0];
   x0[i][1] = x[i][1];
@@ -200,6 +211,7 @@ void FixMPSReference::grow_arrays(int nmax)
     memory->grow(fref, nmax, 9, "mps/reference:fref");
     memory->grow(family_q0, nmax, "mps/reference:family_q0");
   }
+  if (transition) memory->grow(transition, nmax, 3, "mps/reference:transition");
 }
 
 void FixMPSReference::copy_arrays(int i, int j, int /*delflag*/)
@@ -214,6 +226,7 @@ void FixMPSReference::copy_arrays(int i, int j, int /*delflag*/)
     memcpy(fref[j], fref[i], 9 * sizeof(double));
     family_q0[j] = family_q0[i];
   }
+  if (transition) memcpy(transition[j], transition[i], 3 * sizeof(double));
 }
 
 // An atom created during a run (fix deposit, fix pour, create_atoms between runs): its family is
@@ -230,6 +243,7 @@ void FixMPSReference::set_arrays(int i)
     for (int k = 0; k < 9; k++) fref[i][k] = (k % 4 == 0) ? 1.0 : 0.0;
     family_q0[i] = -1.0;
   }
+  if (transition) transition[i][0] = transition[i][1] = transition[i][2] = NAN;
 }
 
 int FixMPSReference::pack_exchange(int i, double *buf)
@@ -245,6 +259,8 @@ int FixMPSReference::pack_exchange(int i, double *buf)
     for (int k = 0; k < 9; k++) buf[m++] = fref[i][k];
     buf[m++] = family_q0[i];
   }
+  if (transition)
+    for (int k = 0; k < 3; k++) buf[m++] = transition[i][k];
   return m;
 }
 
@@ -262,6 +278,8 @@ int FixMPSReference::unpack_exchange(int nlocal, double *buf)
     for (int k = 0; k < 9; k++) fref[nlocal][k] = buf[m++];
     family_q0[nlocal] = buf[m++];
   }
+  if (transition)
+    for (int k = 0; k < 3; k++) transition[nlocal][k] = buf[m++];
   return m;
 }
 
@@ -337,9 +355,10 @@ void FixMPSReference::write_restart(FILE *fp)
   if (comm->me != 0) return;
   // list[0] is the layout version: 2 appends the grown reach, 3 the free-flight table, 4 the
   // reach growth not yet applied and the step factor with its key (after the table), 5 the
-  // families' stiffness index the step factor was measured on
+  // families' stiffness index the step factor was measured on, 6 whether the atoms carry the
+  // vectors b of a change of spacing
   std::vector<double> list = {
-      5.0,     built ? 1.0 : 0.0,   (double)maxpartner, prd0[0], prd0[1],
+      6.0,     built ? 1.0 : 0.0,   (double)maxpartner, prd0[0], prd0[1],
       prd0[2], (double)npairvalues, fref ? 1.0 : 0.0,   reach,   (double)flight_state.size()};
   for (size_t k = 0; k < flight_state.size(); k++) {
     list.push_back(flight_state[k]);
@@ -349,6 +368,7 @@ void FixMPSReference::write_restart(FILE *fp)
   list.push_back(step_factor);
   list.push_back(ubuf(static_cast<bigint>(step_key)).d);
   list.push_back(family_reference);
+  list.push_back(transition ? 1.0 : 0.0);
   int size = static_cast<int>(list.size() * sizeof(double));
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(list.data(), sizeof(double), list.size(), fp);
@@ -377,6 +397,7 @@ void FixMPSReference::restart(char *buf)
     step_factor = tail[1];
     step_key = static_cast<uint64_t>(ubuf(tail[2]).i);
     family_reference = list[0] > 4.5 ? tail[3] : -1.0;
+    if (list[0] > 5.5 && tail[4] > 0.5) enable_transition();
   }
 }
 
@@ -394,6 +415,8 @@ int FixMPSReference::pack_restart(int i, double *buf)
     for (int k = 0; k < 9; k++) buf[m++] = fref[i][k];
     buf[m++] = family_q0[i];
   }
+  if (transition)
+    for (int k = 0; k < 3; k++) buf[m++] = transition[i][k];
   buf[0] = m;
   return m;
 }
@@ -417,8 +440,11 @@ void FixMPSReference::unpack_restart(int nlocal, int nth)
   if (fref) {
     for (int k = 0; k < 9; k++) fref[nlocal][k] = extra[nlocal][m++];
     // files written before the stiffness index was kept end here: it is taken anew
-    family_q0[nlocal] = m - start + 1 < count ? extra[nlocal][m] : -1.0;
+    family_q0[nlocal] = m - start + 1 < count ? extra[nlocal][m++] : -1.0;
   }
+  if (transition)
+    for (int k = 0; k < 3; k++)
+      transition[nlocal][k] = m - start + 1 < count ? extra[nlocal][m++] : NAN;
 }
 
 int FixMPSReference::size_restart(int i)

@@ -75,6 +75,9 @@ class FixMPSReference : public Fix {
   // Keep fref, the deformation of each atom's reference configuration from the initial one
   // (identity until the families are rebuilt on the current configuration).
   void enable_fref();
+  // Keep the vectors b of the correction where the spacing changes in a body (MPSTransition),
+  // per owned atom: NaN until solved for the families the atom has now.
+  void enable_transition();
 
   bool built;     // families exist (from setup or a restart file)
   int maxpartner; // global maximum family size
@@ -103,6 +106,7 @@ class FixMPSReference : public Fix {
   // with fref, per owned atom: the stiffness index (mps::family_stiffness) of its family as
   // first built, which bounds the step of its later references (-1: not taken yet)
   double *family_q0;
+  double **transition; // [atom][3], owned atoms; null unless enabled
   // updated reference: the distance within which every partner is an owned atom or a ghost
   // (0 until grown: the pair style's break * re)
   double reach;
@@ -120,8 +124,9 @@ class FixMPSReference : public Fix {
 
  private:
   void set_maxpartner(int);
-  int nextra_values() const { return fref ? 9 : 0; }  // per atom, to ghosts too
-  int nowned_values() const { return fref ? 10 : 0; } // per owned atom: fref and family_q0
+  int nextra_values() const { return fref ? 9 : 0; } // per atom, to ghosts too
+  // per owned atom: fref and family_q0, the vector b
+  int nowned_values() const { return (fref ? 10 : 0) + (transition ? 3 : 0); }
   double reach_wanted; // applied at the next rebuild (0: none pending)
 };
 

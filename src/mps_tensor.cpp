@@ -29,7 +29,8 @@ using mps::Mat;
 
 MPSTensor::MPSTensor(LAMMPS *lmp, const MPSModel &m)
     : MPSFormulation(lmp, m),
-      ncoef(domain->dimension * domain->dimension + 1 + (m.families->axis() ? 4 : 0))
+      ncoef(domain->dimension * domain->dimension + 1 + (m.families->axis() ? 4 : 0)),
+      transition(lmp, m.courier)
 {
 }
 
@@ -64,6 +65,7 @@ void MPSTensor::grow(int n)
     memory->create(kirchhoff, nmax, 9, "pair:kirchhoff");
   }
   memory->create(coef, nmax, ncoef, "pair:coef");
+  transition.grow(nmax);
 }
 
 // A_i = K_i^-1 (in plane in 2D) and k_i = alpha mu V_i / sum_j w_ij |X_ij|^2
@@ -104,6 +106,9 @@ void MPSTensor::geometry(std::vector<char> &ok)
       if (q0 && q0[i] < 0.0) q0[i] = family_stiffness[i];
     }
   });
+  std::vector<double> spacing(atom->ntypes + 1, 0.0);
+  for (int t = 1; t <= atom->ntypes; t++) spacing[t] = model.estimator->spacing_of(t);
+  transition.build(fam, model.ref, shape_inv, spacing.data());
 }
 
 MPSPassReport MPSTensor::particles(const MPSPass &pass)
@@ -130,6 +135,7 @@ void MPSTensor::detached_state(int i)
 {
   for (int k = 0; k < ncoef; k++) coef[i][k] = 0.0;
   if (hoop) hoop[i] = 0.0;
+  transition.clear_stress(i);
   if (defgrad)
     for (int k = 0; k < 9; k++) {
       defgrad[i][k] = (k % 4 == 0) ? 1.0 : 0.0;
@@ -230,17 +236,21 @@ MPSPassReport MPSTensor::particle_pass(const MPSPass &pass)
     double sum_wx2;
     const Mat<D> G = mps::tensor_gather<D, EFLAG>(view, pos, i, sum_wx2);
     const Mat<D> A = inverse_shape<D>(i);
+    // F_LS: the least-squares gradient (the hourglass penalty's); Fc: what the material sees,
+    // corrected where the spacing changes
     const Mat<D> F = G * A;
+    const Mat<D> Fc =
+        !AXIS && transition.corrected(i) ? transition.gradient<D>(view, pos, i, F) : F;
 
     const auto &law = (*model.laws)[model.type_material[itype]];
-    Mat<D> P, Fs = F; // Fs: the in-plane material deformation gradient, for the step limit
+    Mat<D> P, Fs = Fc; // Fs: the in-plane material deformation gradient, for the step limit
     double W = 0.0, hoop_stretch = 1.0;
     bool ok;
     if constexpr (Kin::law_dimension == 2) {
       // a 2D law (plane stress): elastic only
       Mat<2> tau, P2;
-      ok = mps::neo_hookean<2>(F, law.elastic.bulk, law.elastic.mu, tau, W) &&
-           mps::first_piola<2>(F, tau, P2);
+      ok = mps::neo_hookean<2>(Fc, law.elastic.bulk, law.elastic.mu, tau, W) &&
+           mps::first_piola<2>(Fc, tau, P2);
       if (ok) {
         const Mat<3> t3 = mps::embed(tau, 0.0), P3 = mps::embed(P2, 0.0);
         if (kirchhoff) memcpy(kirchhoff[i], &t3.a[0][0], 9 * sizeof(double));
@@ -249,7 +259,7 @@ MPSPassReport MPSTensor::particle_pass(const MPSPass &pass)
       }
     } else {
       // the stretch normal to the plane: none in plane strain, the hoop stretch r / R of a ring
-      const Mat<3> F3 = mps::embed(F, AXIS ? x[i][0] / x0[i][0] : 1.0);
+      const Mat<3> F3 = mps::embed(Fc, AXIS ? x[i][0] / x0[i][0] : 1.0);
       const Mat<3> Fm = material_gradient(i, F3, report.max_distortion2);
       if constexpr (D == 2)
         Fs = mps::in_plane(Fm);
@@ -288,7 +298,7 @@ MPSPassReport MPSTensor::particle_pass(const MPSPass &pass)
       }
     }
     if (!ok) {
-      report_inverted(i, F, report);
+      report_inverted(i, Fc, report);
       continue;
     }
 
@@ -322,11 +332,12 @@ MPSPassReport MPSTensor::particle_pass(const MPSPass &pass)
 
     const auto c = mps::tensor_coefficients<D>(F, P, A, volume[i], hg_stiffness[i]);
     mps::store_tensor_coefficients<D>(c, coef[i]);
+    if (transition.corrected(i)) transition.set_stress<D>(i, P, volume[i]);
     // the mirror images of this particle need its hourglass part apart (load_mirror_coefficients)
     if constexpr (AXIS)
       for (int k = 0; k < D * D; k++) coef[i][D * D + 1 + k] = hg_stiffness[i] * F.a[k / D][k % D];
     if (Kin::law_dimension == 2 && defgrad) {
-      const Mat<3> F3 = mps::embed(F, 1.0);
+      const Mat<3> F3 = mps::embed(Fc, 1.0);
       memcpy(defgrad[i], &F3.a[0][0], 9 * sizeof(double));
     }
 
@@ -371,6 +382,9 @@ void MPSTensor::force_pass(const MPSPass &pass)
     double **f = atom->f;
     for (int i = 0; i < atom->nlocal; i++)
       if (!skipped(i) && !fam.empty(i)) f[i][0] += hoop[i];
+  } else if (transition.active()) {
+    transition.forces<D, VFLAG>(fam.view(), fam.positions<PERIODIC, AXIS>(), atom->f, skipped,
+                                pass.tally);
   }
 }
 
@@ -462,5 +476,6 @@ double MPSTensor::memory_usage() const
 {
   // per atom: the coefficients, A (9), the hourglass stiffness and the family's stiffness index,
   // kept F and tau (18), the hoop force (axisymmetric)
-  return (double)nmax * (ncoef + 11 + (defgrad ? 18 : 0) + (hoop ? 1 : 0)) * sizeof(double);
+  return (double)nmax * (ncoef + 11 + (defgrad ? 18 : 0) + (hoop ? 1 : 0)) * sizeof(double) +
+         transition.memory_usage();
 }

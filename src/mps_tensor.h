@@ -6,6 +6,7 @@
 #define LMP_MPS_TENSOR_H
 
 #include "mps_formulation.h"
+#include "mps_transition.h"
 
 namespace LAMMPS_NS {
 
@@ -44,6 +45,7 @@ class MPSTensor : public MPSFormulation {
   double **coef = nullptr;            // owned and ghost
   double *hoop = nullptr;             // axisymmetric: the radial hoop force of each owned ring
   std::vector<char> eroded;           // owned: flagged by the last pass 1 (settings erode)
+  MPSTransition transition;           // the correction where the spacing changes in a body
 
   // pass 1 for kinematics Kin (mps::KinematicsTable)
   template <class Kin, bool EFLAG, bool PERIODIC, bool PLASTIC>

@@ -3,9 +3,12 @@
 # (3 d x 3 d x 1.2 d, bottom two layers held) against smaller substrates whose sides and bottom
 # absorb (fix mps/absorb): particles, steps, loop time and the answer (outcome, restitution,
 # flattening, crater, bonded pairs, energy balance) side by side, one rank per run, runs one
-# after the other. Logs in bench/absorb/out/substrate3d/.
+# after the other; and graded substrates (fine only in a block under the impact, twice as coarse
+# outside: a substrate FACES:SIDE:HEIGHT:FINE_SIDE:FINE_DEPTH, all over d). Logs in
+# bench/absorb/out/substrate3d/.
 #   bench/absorb/substrate3d.sh [--lmp PATH] [--plugin PATH] [--n "12 16"] [--v 600] [--d 25e-6]
-#     [--subs "held:3:1.2 yes:3:1.2 yes:2:0.8 yes:1.5:0.6"] [-- extra lmp -var pairs]
+#     [--subs "held:3:1.2 yes:3:1.2 yes:2:0.8 yes:1.5:0.6 yes:3:1.2:1.5:0.6"]
+#     [-- extra lmp -var pairs]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -42,15 +45,24 @@ echo "| n | substrate (side x height / d) | faces | particles | steps | loop (s)
 echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 for n in $ns; do
   for s in $subs; do
-    IFS=: read -r faces side height <<<"$s"
+    IFS=: read -r faces side height fine_l fine_h <<<"$s"
+    fine_l=${fine_l:-0}
+    fine_h=${fine_h:-0.6}
     absorb=no
     [ "$faces" = yes ] && absorb=yes
-    log=$out/cu_cu.n$n.v$v.$faces.$side.$height.log
+    label="$side x $height"
+    tag=$faces.$side.$height
+    if [ "$fine_l" != 0 ]; then
+      label="$label, fine $fine_l x $fine_h"
+      tag=$tag.fine$fine_l.$fine_h
+    fi
+    log=$out/cu_cu.n$n.v$v.$tag.log
     (cd "$root/examples/coldspray" && "$lmp" -in "$deck" -var plugin "$PLUGIN" -var case cu_cu \
       -var d "$d" -var n "$n" -var v "$v" -var absorb "$absorb" -var sub_l "$side" \
-      -var sub_h "$height" "${extra[@]}" -log "$log" >/dev/null 2>&1) || true
+      -var sub_h "$height" -var fine_l "$fine_l" -var fine_h "$fine_h" ${extra[@]+"${extra[@]}"} \
+      -log "$log" >/dev/null 2>&1) || true
     if ! grep -q "^MPS coldspray3d" "$log"; then
-      echo "| $n | $side x $height | $faces | | | | failed: $(grep -m1 ERROR "$log" | cut -c1-80) | | | | | | |"
+      echo "| $n | $label | $faces | | | | failed: $(grep -m1 ERROR "$log" | cut -c1-80) | | | | | | |"
       continue
     fi
     atoms=$(field "$log" "^Loop time" '{print $(NF-1)}')
@@ -63,6 +75,6 @@ for n in $ns; do
     crater=$(field "$log" "^MPS   deposit" '{for (i = 1; i <= NF; i++) if ($i == "depth") print $(i+1)}')
     share=$(field "$log" "^MPS   angle" '{for (i = 1; i <= NF; i++) if ($i == "contact") {print $(i+1); exit}}')
     bal=$(field "$log" "^MPS energy" '{for (i = 1; i <= NF; i++) if ($i == "balance") print $(i+1)}')
-    echo "| $n | $side x $height | $faces | $atoms | $steps | $loop | ${outcome%,} | $cor | $flat | $crater | $pairs | $share | $bal |"
+    echo "| $n | $label | $faces | $atoms | $steps | $loop | ${outcome%,} | $cor | $flat | $crater | $pairs | $share | $bal |"
   done
 done

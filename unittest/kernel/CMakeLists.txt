@@ -2,7 +2,7 @@
 # concept, each test registered with ctest as kernel.<Suite>.<Test>.
 set(MPS_KERNEL_TESTS weight elastic operators tensor pairwise hyperelastic material_file
     hardening hardening_ptw j2 symmetric_eigen stable_step contact pairwise_plasticity family_loops
-    cell_search conduction exact_sum partner_order sub_models fusion viscous_boundary)
+    cell_search conduction exact_sum partner_order sub_models fusion viscous_boundary transition)
 
 foreach(name IN LISTS MPS_KERNEL_TESTS)
   add_executable(test_${name} test_${name}.cpp lattice.h)
