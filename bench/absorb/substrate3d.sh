@@ -56,6 +56,8 @@ for n in $ns; do
       label="$label, fine $fine_l x $fine_h"
       tag=$tag.fine$fine_l.$fine_h
     fi
+    # the extra -var pairs name the log too (runs of other settings keep their own)
+    [ ${#extra[@]} -gt 0 ] && tag=$tag.$(printf '%s_' "${extra[@]}" | tr -c 'A-Za-z0-9._' '_')
     log=$out/cu_cu.n$n.v$v.$tag.log
     (cd "$root/examples/coldspray" && "$lmp" -in "$deck" -var plugin "$PLUGIN" -var case cu_cu \
       -var d "$d" -var n "$n" -var v "$v" -var absorb "$absorb" -var sub_l "$side" \
