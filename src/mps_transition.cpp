@@ -220,7 +220,6 @@ void MPSTransition::solve(const MPSFamilies &fam, const Pos &pos, FixMPSReferenc
     bigint count = 0, here = 0;
     for (int i = 0; i < nlocal; i++) here += solve_here[i];
     MPI_Allreduce(&here, &count, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-    nband = count;
     if (sweeps == max_sweeps)
       error->warning(FLERR,
                      "pair mps/elastoplastic: the correction where the spacing changes did not "

@@ -56,7 +56,6 @@ class MPSTransition : protected Pointers {
   template <int D, bool VFLAG, class Fam, class Pos, class Skip>
   void forces(const Fam &fam, const Pos &pos, double **f, Skip &&skip, const MPSTally &tally);
 
-  bigint band_size() const { return nband; }
   double memory_usage() const;
 
  private:
@@ -70,7 +69,6 @@ class MPSTransition : protected Pointers {
   double **beta = nullptr; // owned and ghost
   double *flag = nullptr;  // a forwarded flag per atom (mixed, band, face)
   std::vector<char> constrained, near;
-  bigint nband = 0;
 
   template <int D, class Pos>
   void solve(const MPSFamilies &fam, const Pos &pos, FixMPSReference *ref, double **shape_inv,
