@@ -40,6 +40,8 @@ cases=(
   "2D wave 160, re 2|-var re 2 -var lambda 160 -var W 400 -var x0 220 -var nf 500"
   "2D wave 40, spacing ratio 3|-var ratio 3"
   "3D wave 40, re 1.5|-var dim 3 -var nf 120 -var x0 60 -var nc 80"
+  "2D wave 40, two 2:1 steps (l0, 2 l0, 4 l0)|-var nm 60 -var nf 400 -var x0 200 -var nc 60 -var ny 8"
+  "2D wave 80, two 2:1 steps (l0, 2 l0, 4 l0)|-var nm 60 -var nf 500 -var x0 260 -var W 200 -var nc 60 -var ny 8 -var lambda 80"
   "2D energy drift, free faces|-var absorb no"
 )
 

@@ -20,6 +20,11 @@ endforeach()
 mps_add_deck_test(NAME multires.wave.3d DECK in.transition NP 2
                   VARS "dim=3;nf=120;x0=60;nc=80"
                   CHECK_LOG "MPS CHECK PASS transition wave" LABELS multires)
+# two 2:1 steps (l0, 2 l0, 4 l0), a packet of 80 fine spacings (20 of the coarsest): measured
+# 1.59 % (36.9 % uncorrected; 7.1 % at 40 fine spacings, which the coarsest zone resolves with 10)
+mps_add_deck_test(NAME multires.wave.two_steps DECK in.transition NP 2
+                  VARS "nm=60;nf=500;x0=260;W=200;nc=60;ny=8;lambda=80"
+                  CHECK_LOG "MPS CHECK PASS transition wave" LABELS multires)
 # free faces: the packet crosses the change twice; the energy (ke + pe) holds to 1e-3 (measured
 # 3.3e-4 with and 3.6e-4 without the correction: the step's own error)
 mps_add_deck_test(NAME multires.energy DECK in.transition NP 2 VARS "absorb=no"
