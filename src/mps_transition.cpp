@@ -85,13 +85,21 @@ void MPSTransition::build(const MPSFamilies &fam, FixMPSReference *ref, double *
 {
   const int nlocal = atom->nlocal;
   const int *type = atom->type;
-  int mixed_here = 0;
-  std::vector<char> mixed(nlocal + atom->nghost, 0);
-  const auto view = fam.view();
   // spacings that differ by rounding only (in axisymmetry each type's is the largest section
   // area of its rings) are one spacing
   auto differ = [](double a, double b) { return std::fabs(a - b) > 1e-6 * std::max(a, b); };
-  for (int i = 0; i < nlocal; i++)
+  // with one spacing for all types (the same on every rank) no family can mix: nothing to do
+  double lo = INFINITY, hi = 0.0;
+  for (int t = 1; t <= atom->ntypes; t++)
+    if (type_spacing[t] > 0.0) {
+      lo = std::min(lo, type_spacing[t]);
+      hi = std::max(hi, type_spacing[t]);
+    }
+  const bool several = hi > 0.0 && differ(lo, hi);
+  int mixed_here = 0;
+  std::vector<char> mixed(nlocal + atom->nghost, 0);
+  const auto view = fam.view();
+  for (int i = 0; i < nlocal && several; i++)
     for (int k = view.begin(i); k < view.end(i); k++)
       if (differ(type_spacing[type[mps::partner_of(view.code(i, k))]], type_spacing[type[i]])) {
         mixed[i] = 1;
@@ -236,8 +244,9 @@ void MPSTransition::solve(const MPSFamilies &fam, const Pos &pos, FixMPSReferenc
     for (int i = 0; i < nlocal; i++)
       for (int a = 0; a < 3; a++) stored[i][a] = a < D && solve_here[i] ? b[i][a] : 0.0;
   } else {
+    // (a particle without a family was never solved for: it carries no correction)
     for (int i = 0; i < nlocal; i++)
-      for (int a = 0; a < 3; a++) b[i][a] = stored[i][a];
+      for (int a = 0; a < 3; a++) b[i][a] = std::isnan(stored[i][a]) ? 0.0 : stored[i][a];
   }
 
   // which owned particles carry a correction, and which have one in their family
